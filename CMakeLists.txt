@@ -1,0 +1,60 @@
+# wetgran: from a DEM rheometer to OpenFOAM flow rules for weakly wetted granular media.
+# One build for the whole chain: dem/ -> rheology/ -> foam_solver/ (optional), tests/, bench/.
+cmake_minimum_required(VERSION 3.18)
+project(wetgran VERSION 0.1.0 LANGUAGES C CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# The default build runs on any x86-64 machine; WETGRAN_NATIVE tunes for this CPU
+# (AVX-512 where present). -fno-math-errno lets GCC vectorise sqrt in the force loop.
+option(WETGRAN_NATIVE "Tune for the build machine's CPU (-march=native)" OFF)
+option(WETGRAN_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(WETGRAN_BUILD_BENCH "Build the benchmarks in bench/" ON)
+set(WETGRAN_OPENFOAM "AUTO" CACHE STRING "Build foam_solver/ against OpenFOAM v1912: AUTO, ON or OFF")
+set_property(CACHE WETGRAN_OPENFOAM PROPERTY STRINGS AUTO ON OFF)
+
+add_compile_options(-Wall -Wextra -fno-math-errno)
+if(WETGRAN_NATIVE)
+  add_compile_options(-march=native)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# Version string written into every output file's metadata.
+execute_process(COMMAND git describe --always --dirty --tags
+                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE WETGRAN_GIT_VERSION OUTPUT_STRIP_TRAILING_WHITESPACE
+                ERROR_QUIET)
+if(NOT WETGRAN_GIT_VERSION)
+  set(WETGRAN_GIT_VERSION "unknown")
+endif()
+set(WETGRAN_VERSION_STRING "${PROJECT_VERSION}+${WETGRAN_GIT_VERSION}")
+
+add_subdirectory(dem)
+add_subdirectory(rheology)
+add_subdirectory(foam_solver)
+
+if(WETGRAN_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+
+if(WETGRAN_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,94 @@
+#pragma once
+// Everything a DEM run is configured by, as plain data with the paper's values as
+// defaults (Schwarze et al. 2013, section 3; ../shared/DESIGN.md). The TOML reader
+// (dem/config/configReader) fills these and validates every key; the engine only
+// reads them. SI units throughout unless a name says otherwise.
+#include <cstdint>
+#include <string>
+
+namespace wetgran::dem {
+
+// Contact law parameters (Eq. 8-10).
+struct ContactParameters {
+  double normalStiffness = 110.0;         // k_n [N/m]
+  double normalDamping = 2.0e-3;          // gamma_n [kg/s]
+  double tangentialStiffness = 12.0;      // k_t [N/m]
+  double tangentialDamping = 0.5e-3;      // gamma_t [kg/s]
+  double frictionCoefficient = 0.01;      // mu_C (Eq. 10)
+  double rollingStiffness = 0.0;          // rolling resistance, zero by default (paper 3.2)
+  double rollingFrictionCoefficient = 0.0;
+  double torsionStiffness = 0.0;          // torsion resistance, zero by default
+  double torsionFrictionCoefficient = 0.0;
+};
+
+// Which closed form gives the bridge force.
+enum class CapillaryLaw {
+  none,           // dry material
+  willettSimple,  // Eq. 11 (paper)
+  willettFull,    // Willett et al. 2000, appendix: full closed-form approximation
+};
+
+// Liquid bridges (Eq. 11-12).
+struct CapillaryParameters {
+  CapillaryLaw law = CapillaryLaw::none;
+  double surfaceTension = 20.6e-3;  // gamma [N/m]
+  double contactAngleDeg = 0.0;     // theta [degrees]; converted to radians where used
+  double bridgeVolume = 42e-12;     // V_b [m^3] (42 nl)
+};
+
+enum class RadiusDistribution { monodisperse, uniform, logNormal };
+
+struct MaterialParameters {
+  double diameter = 2.0e-3;   // d_P [m]
+  double density = 2000.0;    // rho_P [kg/m^3]
+  RadiusDistribution distribution = RadiusDistribution::monodisperse;
+  double polydispersity = 0.0;  // uniform: half-width / mean radius; logNormal: sigma of ln R
+  ContactParameters contact;
+  CapillaryParameters capillary;
+};
+
+// The split-bottom ring shear cell (paper Fig. 6).
+struct CellGeometry {
+  double innerRadius = 14.7e-3;   // r_i [m], static inner cylinder
+  double splitRadius = 85.0e-3;   // r_s [m], bottom split: r < r_s static, r > r_s rotating
+  double outerRadius = 110.0e-3;  // r_o [m], rotating outer cylinder
+  double fillHeight = 40.0e-3;    // [m]
+  double sectorAngleDeg = 360.0;  // 360 = full ring; less = periodic sector
+  double rotationFrequency = 0.01;  // f [Hz] of the outer cylinder and bottom ring
+};
+
+enum class FillMethod { randomInsertion, lattice };
+
+// Fill, settle, shear (paper 3.5; DESIGN.md "The numerical rheometer").
+struct ProtocolParameters {
+  FillMethod fill = FillMethod::lattice;
+  std::uint64_t seed = 12345;              // random insertion and polydispersity
+  double settleKineticEnergyPerParticle = 1e-11;  // [J] settle ends below this mean KE
+  double maxSettleTime = 2.0;              // [s] settle ends here at the latest
+  double shearDuration = 20.0;             // [s]
+  double timeStep = 0.0;                   // [s]; 0 = t_c/50 (must be <= t_c/10)
+  double neighbourSkin = 0.2e-3;           // Verlet skin [m]
+  int resortInterval = 1000;               // steps between spatial re-sorts of particles
+};
+
+// Output during the shear phase (dem/io).
+struct OutputParameters {
+  double snapshotInterval = 0.05;     // [s] of shear time between raw-data snapshots
+  double snapshotStart = 15.0;        // [s] of shear time of the first snapshot
+  double vtkInterval = 1.0;           // [s] between ParaView particle files
+  double checkpointInterval = 600.0;  // [s] of wall-clock time between checkpoints
+  int progressInterval = 1000;        // steps between progress lines
+};
+
+struct RunConfig {
+  std::string name = "run";
+  std::string sourceFile;  // the TOML file this came from (for messages and metadata)
+  std::string sourceText;  // its full text, stored in every output file's metadata
+  int threads = 0;         // OpenMP threads; 0 = OMP_NUM_THREADS or all cores
+  MaterialParameters material;
+  CellGeometry cell;
+  ProtocolParameters protocol;
+  OutputParameters output;
+};
+
+}  // namespace wetgran::dem

@@ -1,0 +1,1 @@
+target_sources(wetgran_dem PRIVATE version.cpp)

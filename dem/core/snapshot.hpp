@@ -1,0 +1,42 @@
+#pragma once
+// The raw data of one instant that the micro-macro transition (dem/coarse_graining)
+// needs, and that dem/io writes per snapshot (layout in docs/file-formats.md).
+// Everything is in Cartesian coordinates; the coarse graining rotates into the
+// local cylindrical basis.
+#include <cstdint>
+#include <vector>
+
+#include "dem/core/particles.hpp"
+#include "dem/core/vector.hpp"
+
+namespace wetgran::dem {
+
+// One interacting pair at this instant: a mechanical contact (delta > 0) or an
+// intact capillary bridge after separation, or both.
+struct ContactRecord {
+  std::uint32_t i = 0;  // particle indices into Snapshot's arrays
+  std::uint32_t j = 0;
+  Vec3 force;            // total force on i from j: normal + tangential + capillary (Eq. 6)
+  Vec3 capillaryForce;   // the capillary part of `force` alone (Eq. 11)
+  Vec3 branchI;          // l_ij: from the centre of i to the contact point
+  Vec3 branchJ;          // l_ji: from the centre of j to the contact point
+  double overlap = 0.0;  // delta (Eq. 7); negative = bridge gap s = -delta
+};
+
+struct Snapshot {
+  double time = 0.0;           // simulated time [s]
+  double shearTime = 0.0;      // time since the shear phase started [s]
+  double angularVelocity = 0;  // Omega of the rotating walls [rad/s]
+  std::vector<std::uint64_t> id;
+  std::vector<Mobility> mobility;
+  std::vector<double> radius;
+  std::vector<double> mass;
+  std::vector<Vec3> position;
+  std::vector<Vec3> velocity;
+  std::vector<Vec3> angularVelocityOfParticle;
+  std::vector<ContactRecord> contacts;
+
+  std::size_t size() const { return id.size(); }
+};
+
+}  // namespace wetgran::dem

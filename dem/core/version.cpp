@@ -1,0 +1,7 @@
+#include "dem/core/version.hpp"
+
+namespace wetgran {
+
+std::string versionString() { return WETGRAN_VERSION_STRING; }
+
+}  // namespace wetgran

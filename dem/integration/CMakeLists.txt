@@ -1,0 +1,1 @@
+# dem/integration: adds its sources to wetgran_dem (see dem/CMakeLists.txt).

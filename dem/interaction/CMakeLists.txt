@@ -1,0 +1,1 @@
+# dem/interaction: adds its sources to wetgran_dem (see dem/CMakeLists.txt).

@@ -1,0 +1,46 @@
+#pragma once
+// The DEM engine's one entry point: a split-bottom cell configured by data (RunConfig),
+// advanced step by step through fill -> settle -> shear. The command-line driver
+// (dem/app) owns output, progress, checkpoints and signals; this class owns physics.
+#include <cstdint>
+#include <memory>
+
+#include "dem/config/parameters.hpp"
+#include "dem/core/snapshot.hpp"
+#include "dem/simulation/simulationState.hpp"
+
+namespace wetgran::dem {
+
+class Simulation {
+ public:
+  // Builds the cell (rough walls of glued particles) and inserts the particles.
+  explicit Simulation(const RunConfig& config);
+  // Continues from a checkpointed state; the config must be the one that made it.
+  Simulation(const RunConfig& config, const SimulationState& state);
+  ~Simulation();
+  Simulation(Simulation&&) noexcept;
+  Simulation& operator=(Simulation&&) noexcept;
+
+  // Advances up to `steps` time steps; stops early at a phase change so the driver
+  // sees every transition. Returns the number of steps taken.
+  std::int64_t advance(std::int64_t steps);
+
+  Phase phase() const;
+  std::int64_t step() const;
+  double time() const;        // simulated time [s]
+  double phaseTime() const;   // time since the current phase began [s]
+  double timeStep() const;    // [s]
+  double kineticEnergy() const;  // of the free particles [J]
+  std::size_t particleCount() const;   // all, walls included
+  std::size_t freeParticleCount() const;
+
+  SimulationState captureState() const;  // for checkpoints
+  Snapshot snapshot() const;             // positions, velocities, contacts (for output/CG)
+  const RunConfig& config() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace wetgran::dem

@@ -1,0 +1,1 @@
+# rheology/: the fitting layer (flow rules from DEM fields or rheometer data).

@@ -1,0 +1,16 @@
+# GoogleTest suites, one folder per library; run with ctest (README.md).
+# wetgran_add_test(NAME SOURCES... LIBS ...) builds one suite and registers its cases.
+function(wetgran_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main)
+  gtest_discover_tests(${name}
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+    PROPERTIES ENVIRONMENT "WETGRAN_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
+    DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(dem)
+add_subdirectory(coarse_graining)
+add_subdirectory(rheology)
+add_subdirectory(foam_solver)
