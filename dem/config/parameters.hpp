@@ -80,6 +80,24 @@ struct OutputParameters {
   int progressInterval = 1000;        // steps between progress lines
 };
 
+enum class AveragingKernel { centreInVolume, gauss, lucy };
+
+// Micro-macro transition (paper 4.1): on-line time averaging during the shear phase,
+// and the same numbers off-line from saved snapshots (dem/coarse_graining).
+struct CoarseGrainingParameters {
+  bool online = false;          // accumulate during the run
+  double start = 15.0;          // [s] of shear time
+  double end = 20.0;            // [s] of shear time
+  double interval = 0.05;       // [s] between samples
+  double radialCellSize = 4.0e-3;    // [m], about 2 d_P
+  double verticalCellSize = 4.0e-3;  // [m]
+  AveragingKernel kernel = AveragingKernel::centreInVolume;
+  double kernelWidth = 2.0e-3;  // [m]; Gauss: standard deviation, Lucy: cut-off radius
+  double minParticles = 5.0;    // cells seeing fewer (time-averaged) are flagged
+  double minStrainRate = 1e-3;  // [1/s]; cells below are flagged quasi-static
+  double wallExclusion = 4.0e-3;  // [m]; cells closer to a wall are flagged
+};
+
 struct RunConfig {
   std::string name = "run";
   std::string sourceFile;  // the TOML file this came from (for messages and metadata)
@@ -89,6 +107,7 @@ struct RunConfig {
   CellGeometry cell;
   ProtocolParameters protocol;
   OutputParameters output;
+  CoarseGrainingParameters averaging;
 };
 
 }  // namespace wetgran::dem
