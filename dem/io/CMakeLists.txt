@@ -1,1 +1,5 @@
-# dem/io: adds its sources to wetgran_dem (see dem/CMakeLists.txt).
+# dem/io: HDF5 snapshots and checkpoints, atomic writes, VTK particle series.
+target_sources(wetgran_dem PRIVATE
+  atomicWrite.cpp
+  hdf5File.cpp
+  snapshotFile.cpp)

@@ -1,1 +1,4 @@
 # Tests of the dem module: see tests/CMakeLists.txt for wetgran_add_test().
+
+# dem/io and dem/config (owner: io helper)
+wetgran_add_test(test_io_snapshot SOURCES test_io_snapshot.cpp LIBS wetgran_dem)

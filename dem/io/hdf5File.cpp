@@ -1,0 +1,316 @@
+#include "dem/io/hdf5File.hpp"
+
+#include <hdf5.h>
+
+#include <cstring>
+#include <filesystem>
+#include <functional>
+#include <stdexcept>
+
+namespace wetgran::dem::io {
+
+static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 must be three packed doubles");
+static_assert(sizeof(hid_t) == sizeof(std::int64_t), "HDF5 >= 1.10 expected (64-bit hid_t)");
+
+namespace {
+
+// HDF5 prints its own error stack to stderr by default; we report through exceptions
+// that name the file instead, so the stack is switched off once per process.
+void silenceHdf5ErrorStack() {
+  static const bool silenced = [] {
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    return true;
+  }();
+  (void)silenced;
+}
+
+// Closes an HDF5 handle of any kind on scope exit.
+class Handle {
+ public:
+  explicit Handle(hid_t id) : id_(id) {}
+  ~Handle() {
+    if (id_ >= 0) closeAny(id_);
+  }
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
+  hid_t get() const { return id_; }
+  bool valid() const { return id_ >= 0; }
+
+ private:
+  static void closeAny(hid_t id) {
+    switch (H5Iget_type(id)) {
+      case H5I_DATASET: H5Dclose(id); break;
+      case H5I_DATASPACE: H5Sclose(id); break;
+      case H5I_DATATYPE: H5Tclose(id); break;
+      case H5I_ATTR: H5Aclose(id); break;
+      case H5I_GROUP: H5Gclose(id); break;
+      case H5I_GENPROP_LST: H5Pclose(id); break;
+      default: H5Oclose(id); break;
+    }
+  }
+  hid_t id_;
+};
+
+hid_t variableLengthString() {
+  hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, H5T_VARIABLE);
+  H5Tset_cset(type, H5T_CSET_UTF8);
+  return type;
+}
+
+}  // namespace
+
+Hdf5File::Hdf5File(const std::string& path, Mode mode) : path_(path) {
+  silenceHdf5ErrorStack();
+  if (mode == Mode::create) {
+    file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    if (file_ < 0) fail("cannot create the file (is the folder writable?)");
+    return;
+  }
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) {
+    throw std::runtime_error(path + ": file does not exist");
+  }
+  if (H5Fis_hdf5(path.c_str()) <= 0) {
+    throw std::runtime_error(path + ": not an HDF5 file (empty, truncated or of another format)");
+  }
+  file_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (file_ < 0) {
+    throw std::runtime_error(path + ": cannot open the HDF5 file (truncated or corrupt)");
+  }
+}
+
+Hdf5File::~Hdf5File() {
+  if (file_ >= 0) H5Fclose(file_);
+}
+
+void Hdf5File::close() {
+  if (file_ < 0) return;
+  const herr_t status = H5Fclose(file_);
+  file_ = -1;
+  if (status < 0) fail("cannot flush and close the file (disk full?)");
+}
+
+void Hdf5File::fail(const std::string& what) const {
+  throw std::runtime_error(path_ + ": " + what);
+}
+
+void Hdf5File::createGroup(const std::string& group) {
+  Handle g(H5Gcreate2(file_, group.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+  if (!g.valid()) fail("cannot create group '" + group + "'");
+}
+
+bool Hdf5File::exists(const std::string& object) const {
+  // H5Lexists needs every parent to exist, so walk the path one link at a time.
+  std::string partial;
+  std::size_t start = object.front() == '/' ? 1 : 0;
+  while (start <= object.size()) {
+    const std::size_t slash = object.find('/', start);
+    const std::size_t end = slash == std::string::npos ? object.size() : slash;
+    partial += "/" + object.substr(start, end - start);
+    if (H5Lexists(file_, partial.c_str(), H5P_DEFAULT) <= 0) return false;
+    if (slash == std::string::npos) break;
+    start = slash + 1;
+  }
+  return true;
+}
+
+void Hdf5File::writeRaw(const std::string& name, std::int64_t type, const void* data,
+                        std::size_t rows, std::size_t columns) {
+  const hsize_t dims[2] = {rows, columns};
+  Handle space(H5Screate_simple(columns == 1 ? 1 : 2, dims, nullptr));
+  Handle set(H5Dcreate2(file_, name.c_str(), type, space.get(), H5P_DEFAULT, H5P_DEFAULT,
+                        H5P_DEFAULT));
+  if (!set.valid()) fail("cannot create dataset '" + name + "'");
+  if (rows > 0 && H5Dwrite(set.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0) {
+    fail("cannot write dataset '" + name + "' (disk full?)");
+  }
+}
+
+void Hdf5File::write(const std::string& name, const std::vector<double>& v) {
+  writeRaw(name, H5T_NATIVE_DOUBLE, v.data(), v.size(), 1);
+}
+void Hdf5File::write(const std::string& name, const std::vector<std::uint64_t>& v) {
+  writeRaw(name, H5T_NATIVE_UINT64, v.data(), v.size(), 1);
+}
+void Hdf5File::write(const std::string& name, const std::vector<std::uint32_t>& v) {
+  writeRaw(name, H5T_NATIVE_UINT32, v.data(), v.size(), 1);
+}
+void Hdf5File::write(const std::string& name, const std::vector<std::uint8_t>& v) {
+  writeRaw(name, H5T_NATIVE_UINT8, v.data(), v.size(), 1);
+}
+void Hdf5File::write(const std::string& name, const std::vector<Vec3>& v) {
+  writeRaw(name, H5T_NATIVE_DOUBLE, v.empty() ? nullptr : v.front().data(), v.size(), 3);
+}
+
+void Hdf5File::writeText(const std::string& name, const std::string& text) {
+  Handle type(variableLengthString());
+  Handle space(H5Screate(H5S_SCALAR));
+  Handle set(H5Dcreate2(file_, name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT,
+                        H5P_DEFAULT));
+  const char* pointer = text.c_str();
+  if (!set.valid() || H5Dwrite(set.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, &pointer) < 0) {
+    fail("cannot write text dataset '" + name + "'");
+  }
+}
+
+std::size_t Hdf5File::readRaw(const std::string& name, std::int64_t type, std::size_t columns,
+                              std::vector<unsigned char>& bytes, std::size_t elementSize) const {
+  if (!exists(name)) fail("dataset '" + name + "' is missing");
+  Handle set(H5Dopen2(file_, name.c_str(), H5P_DEFAULT));
+  if (!set.valid()) fail("cannot open dataset '" + name + "'");
+  Handle space(H5Dget_space(set.get()));
+  const int rank = H5Sget_simple_extent_ndims(space.get());
+  hsize_t dims[2] = {0, 0};
+  if (rank < 1 || rank > 2) fail("dataset '" + name + "' has an unexpected rank");
+  H5Sget_simple_extent_dims(space.get(), dims, nullptr);
+  const std::size_t fileColumns = rank == 1 ? 1 : dims[1];
+  if (fileColumns != columns) {
+    fail("dataset '" + name + "' has " + std::to_string(fileColumns) + " columns, expected " +
+         std::to_string(columns));
+  }
+  const std::size_t rows = dims[0];
+  bytes.resize(rows * columns * elementSize);
+  if (rows > 0 && H5Dread(set.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data()) < 0) {
+    fail("cannot read dataset '" + name + "' (truncated or corrupt file)");
+  }
+  return rows;
+}
+
+namespace {
+template <class T>
+std::vector<T> fromBytes(const std::vector<unsigned char>& bytes, std::size_t count) {
+  std::vector<T> out(count);
+  if (count > 0) std::memcpy(static_cast<void*>(out.data()), bytes.data(), count * sizeof(T));
+  return out;
+}
+}  // namespace
+
+std::vector<double> Hdf5File::readDoubles(const std::string& name) const {
+  std::vector<unsigned char> b;
+  return fromBytes<double>(b, readRaw(name, H5T_NATIVE_DOUBLE, 1, b, sizeof(double)));
+}
+std::vector<std::uint64_t> Hdf5File::readUint64(const std::string& name) const {
+  std::vector<unsigned char> b;
+  return fromBytes<std::uint64_t>(b, readRaw(name, H5T_NATIVE_UINT64, 1, b, 8));
+}
+std::vector<std::uint32_t> Hdf5File::readUint32(const std::string& name) const {
+  std::vector<unsigned char> b;
+  return fromBytes<std::uint32_t>(b, readRaw(name, H5T_NATIVE_UINT32, 1, b, 4));
+}
+std::vector<std::uint8_t> Hdf5File::readUint8(const std::string& name) const {
+  std::vector<unsigned char> b;
+  return fromBytes<std::uint8_t>(b, readRaw(name, H5T_NATIVE_UINT8, 1, b, 1));
+}
+std::vector<Vec3> Hdf5File::readVec3(const std::string& name) const {
+  std::vector<unsigned char> b;
+  return fromBytes<Vec3>(b, readRaw(name, H5T_NATIVE_DOUBLE, 3, b, sizeof(double)));
+}
+
+namespace {
+// Reads a scalar string from a dataset or attribute, fixed- or variable-length.
+template <class ReadFn>
+std::string readString(hid_t fileType, ReadFn read, const std::function<void()>& onError) {
+  if (H5Tget_class(fileType) != H5T_STRING) onError();
+  if (H5Tis_variable_str(fileType) > 0) {
+    Handle memType(variableLengthString());
+    char* pointer = nullptr;
+    if (read(memType.get(), &pointer) < 0 || pointer == nullptr) onError();
+    std::string text(pointer);
+    H5free_memory(pointer);
+    return text;
+  }
+  const std::size_t size = H5Tget_size(fileType);
+  Handle memType(H5Tcopy(H5T_C_S1));
+  H5Tset_size(memType.get(), size);
+  std::string text(size, '\0');
+  if (read(memType.get(), text.data()) < 0) onError();
+  text.resize(std::strlen(text.c_str()));
+  return text;
+}
+}  // namespace
+
+std::string Hdf5File::readText(const std::string& name) const {
+  if (!exists(name)) fail("dataset '" + name + "' is missing");
+  Handle set(H5Dopen2(file_, name.c_str(), H5P_DEFAULT));
+  Handle type(H5Dget_type(set.get()));
+  return readString(
+      type.get(),
+      [&](hid_t mem, void* buf) { return H5Dread(set.get(), mem, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf); },
+      [&] { fail("cannot read text dataset '" + name + "'"); });
+}
+
+namespace {
+hid_t openObject(hid_t file, const std::string& object) {
+  return H5Oopen(file, object.c_str(), H5P_DEFAULT);
+}
+}  // namespace
+
+void Hdf5File::setAttribute(const std::string& object, const std::string& name, double value) {
+  Handle target(openObject(file_, object));
+  Handle space(H5Screate(H5S_SCALAR));
+  Handle attr(H5Acreate2(target.get(), name.c_str(), H5T_NATIVE_DOUBLE, space.get(), H5P_DEFAULT,
+                         H5P_DEFAULT));
+  if (!attr.valid() || H5Awrite(attr.get(), H5T_NATIVE_DOUBLE, &value) < 0) {
+    fail("cannot write attribute '" + name + "' of '" + object + "'");
+  }
+}
+
+void Hdf5File::setAttribute(const std::string& object, const std::string& name, std::int64_t value) {
+  Handle target(openObject(file_, object));
+  Handle space(H5Screate(H5S_SCALAR));
+  Handle attr(H5Acreate2(target.get(), name.c_str(), H5T_NATIVE_INT64, space.get(), H5P_DEFAULT,
+                         H5P_DEFAULT));
+  if (!attr.valid() || H5Awrite(attr.get(), H5T_NATIVE_INT64, &value) < 0) {
+    fail("cannot write attribute '" + name + "' of '" + object + "'");
+  }
+}
+
+void Hdf5File::setAttribute(const std::string& object, const std::string& name,
+                            const std::string& value) {
+  Handle target(openObject(file_, object));
+  Handle type(variableLengthString());
+  Handle space(H5Screate(H5S_SCALAR));
+  Handle attr(H5Acreate2(target.get(), name.c_str(), type.get(), space.get(), H5P_DEFAULT,
+                         H5P_DEFAULT));
+  const char* pointer = value.c_str();
+  if (!attr.valid() || H5Awrite(attr.get(), type.get(), &pointer) < 0) {
+    fail("cannot write attribute '" + name + "' of '" + object + "'");
+  }
+}
+
+namespace {
+hid_t openAttribute(hid_t file, const std::string& object, const std::string& name) {
+  if (H5Aexists_by_name(file, object.c_str(), name.c_str(), H5P_DEFAULT) <= 0) return -1;
+  return H5Aopen_by_name(file, object.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT);
+}
+}  // namespace
+
+double Hdf5File::doubleAttribute(const std::string& object, const std::string& name) const {
+  Handle attr(openAttribute(file_, object, name));
+  double value = 0.0;
+  if (!attr.valid() || H5Aread(attr.get(), H5T_NATIVE_DOUBLE, &value) < 0) {
+    fail("attribute '" + name + "' of '" + object + "' is missing or unreadable");
+  }
+  return value;
+}
+
+std::int64_t Hdf5File::integerAttribute(const std::string& object, const std::string& name) const {
+  Handle attr(openAttribute(file_, object, name));
+  std::int64_t value = 0;
+  if (!attr.valid() || H5Aread(attr.get(), H5T_NATIVE_INT64, &value) < 0) {
+    fail("attribute '" + name + "' of '" + object + "' is missing or unreadable");
+  }
+  return value;
+}
+
+std::string Hdf5File::textAttribute(const std::string& object, const std::string& name) const {
+  Handle attr(openAttribute(file_, object, name));
+  if (!attr.valid()) fail("attribute '" + name + "' of '" + object + "' is missing");
+  Handle type(H5Aget_type(attr.get()));
+  return readString(
+      type.get(), [&](hid_t mem, void* buf) { return H5Aread(attr.get(), mem, buf); },
+      [&] { fail("cannot read attribute '" + name + "' of '" + object + "'"); });
+}
+
+}  // namespace wetgran::dem::io

@@ -1,0 +1,153 @@
+#include "dem/io/snapshotFile.hpp"
+
+#include <stdexcept>
+#include <vector>
+
+#include "dem/core/version.hpp"
+#include "dem/io/atomicWrite.hpp"
+#include "dem/io/hdf5File.hpp"
+
+namespace wetgran::dem::io {
+
+namespace {
+
+template <class T, class Get>
+std::vector<T> column(const std::vector<ContactRecord>& contacts, Get get) {
+  std::vector<T> out;
+  out.reserve(contacts.size());
+  for (const ContactRecord& c : contacts) out.push_back(get(c));
+  return out;
+}
+
+void requireLength(const Hdf5File& file, const std::string& name, std::size_t actual,
+                   std::size_t expected) {
+  if (actual != expected) {
+    throw std::runtime_error(file.path() + ": dataset '" + name + "' has " +
+                             std::to_string(actual) + " rows, expected " +
+                             std::to_string(expected) + " (corrupt snapshot)");
+  }
+}
+
+}  // namespace
+
+void writeSnapshot(const std::string& path, const Snapshot& s, const RunConfig& config) {
+  const std::size_t n = s.size();
+  if (s.mobility.size() != n || s.radius.size() != n || s.mass.size() != n ||
+      s.position.size() != n || s.velocity.size() != n ||
+      s.angularVelocityOfParticle.size() != n) {
+    throw std::invalid_argument(path + ": snapshot arrays differ in length, nothing written");
+  }
+  writeAtomically(path, [&](const std::string& temporary) {
+    Hdf5File file(temporary, Hdf5File::Mode::create);
+    file.setAttribute("/", "format", std::string(snapshotFormat));
+    file.setAttribute("/", "formatVersion", std::int64_t{snapshotFormatVersion});
+    file.setAttribute("/", "time", s.time);
+    file.setAttribute("/", "shearTime", s.shearTime);
+    file.setAttribute("/", "angularVelocity", s.angularVelocity);
+
+    file.createGroup("/metadata");
+    file.setAttribute("/metadata", "version", versionString());
+    file.setAttribute("/metadata", "name", config.name);
+    file.setAttribute("/metadata", "particleDiameter", config.material.diameter);
+    file.setAttribute("/metadata", "particleDensity", config.material.density);
+    file.writeText("/metadata/config", config.sourceText);
+
+    file.createGroup("/particles");
+    file.write("/particles/id", s.id);
+    std::vector<std::uint8_t> mobility(n);
+    for (std::size_t k = 0; k < n; ++k) mobility[k] = static_cast<std::uint8_t>(s.mobility[k]);
+    file.write("/particles/mobility", mobility);
+    file.write("/particles/radius", s.radius);
+    file.write("/particles/mass", s.mass);
+    file.write("/particles/position", s.position);
+    file.write("/particles/velocity", s.velocity);
+    file.write("/particles/angularVelocity", s.angularVelocityOfParticle);
+
+    const auto& c = s.contacts;
+    file.createGroup("/contacts");
+    file.write("/contacts/i", column<std::uint32_t>(c, [](const ContactRecord& r) { return r.i; }));
+    file.write("/contacts/j", column<std::uint32_t>(c, [](const ContactRecord& r) { return r.j; }));
+    file.write("/contacts/force", column<Vec3>(c, [](const ContactRecord& r) { return r.force; }));
+    file.write("/contacts/capillaryForce",
+               column<Vec3>(c, [](const ContactRecord& r) { return r.capillaryForce; }));
+    file.write("/contacts/branchI", column<Vec3>(c, [](const ContactRecord& r) { return r.branchI; }));
+    file.write("/contacts/branchJ", column<Vec3>(c, [](const ContactRecord& r) { return r.branchJ; }));
+    file.write("/contacts/overlap", column<double>(c, [](const ContactRecord& r) { return r.overlap; }));
+    file.close();
+  });
+}
+
+Snapshot readSnapshot(const std::string& path) {
+  const Hdf5File file(path, Hdf5File::Mode::read);
+  std::string format;
+  try {
+    format = file.textAttribute("/", "format");
+  } catch (const std::runtime_error&) {
+    format.clear();
+  }
+  if (format != snapshotFormat) {
+    throw std::runtime_error(path + ": not a wetgran-dem snapshot (root attribute 'format' is '" +
+                             format + "', expected '" + snapshotFormat + "')");
+  }
+  const std::int64_t version = file.integerAttribute("/", "formatVersion");
+  if (version > snapshotFormatVersion) {
+    throw std::runtime_error(path + ": snapshot format version " + std::to_string(version) +
+                             " is newer than this program reads (" +
+                             std::to_string(snapshotFormatVersion) + ")");
+  }
+  Snapshot s;
+  s.time = file.doubleAttribute("/", "time");
+  s.shearTime = file.doubleAttribute("/", "shearTime");
+  s.angularVelocity = file.doubleAttribute("/", "angularVelocity");
+
+  s.id = file.readUint64("/particles/id");
+  const std::size_t n = s.id.size();
+  const std::vector<std::uint8_t> mobility = file.readUint8("/particles/mobility");
+  requireLength(file, "/particles/mobility", mobility.size(), n);
+  s.mobility.reserve(n);
+  for (std::uint8_t m : mobility) {
+    if (m > static_cast<std::uint8_t>(Mobility::rotatingWall)) {
+      throw std::runtime_error(path + ": /particles/mobility holds unknown value " +
+                               std::to_string(m));
+    }
+    s.mobility.push_back(static_cast<Mobility>(m));
+  }
+  s.radius = file.readDoubles("/particles/radius");
+  requireLength(file, "/particles/radius", s.radius.size(), n);
+  s.mass = file.readDoubles("/particles/mass");
+  requireLength(file, "/particles/mass", s.mass.size(), n);
+  s.position = file.readVec3("/particles/position");
+  requireLength(file, "/particles/position", s.position.size(), n);
+  s.velocity = file.readVec3("/particles/velocity");
+  requireLength(file, "/particles/velocity", s.velocity.size(), n);
+  s.angularVelocityOfParticle = file.readVec3("/particles/angularVelocity");
+  requireLength(file, "/particles/angularVelocity", s.angularVelocityOfParticle.size(), n);
+
+  const auto i = file.readUint32("/contacts/i");
+  const std::size_t m = i.size();
+  const auto j = file.readUint32("/contacts/j");
+  const auto force = file.readVec3("/contacts/force");
+  const auto capillary = file.readVec3("/contacts/capillaryForce");
+  const auto branchI = file.readVec3("/contacts/branchI");
+  const auto branchJ = file.readVec3("/contacts/branchJ");
+  const auto overlap = file.readDoubles("/contacts/overlap");
+  requireLength(file, "/contacts/j", j.size(), m);
+  requireLength(file, "/contacts/force", force.size(), m);
+  requireLength(file, "/contacts/capillaryForce", capillary.size(), m);
+  requireLength(file, "/contacts/branchI", branchI.size(), m);
+  requireLength(file, "/contacts/branchJ", branchJ.size(), m);
+  requireLength(file, "/contacts/overlap", overlap.size(), m);
+  s.contacts.resize(m);
+  for (std::size_t k = 0; k < m; ++k) {
+    if (i[k] >= n || j[k] >= n) {
+      throw std::runtime_error(path + ": contact " + std::to_string(k) +
+                               " refers to a particle index beyond the " + std::to_string(n) +
+                               " particles");
+    }
+    s.contacts[k] = ContactRecord{i[k], j[k], force[k], capillary[k], branchI[k], branchJ[k],
+                                  overlap[k]};
+  }
+  return s;
+}
+
+}  // namespace wetgran::dem::io

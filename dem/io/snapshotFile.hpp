@@ -1,0 +1,30 @@
+#pragma once
+// Per-snapshot raw data for the micro-macro transition (paper 4.1): one HDF5 file per
+// instant with the particles (positions, velocities, radii, ...) and every interacting
+// pair (total and capillary force, branch vectors, overlap). Layout in
+// docs/file-formats.md, "DEM run folder". Written atomically (dem/io/atomicWrite).
+#include <string>
+
+#include "dem/config/parameters.hpp"
+#include "dem/core/snapshot.hpp"
+
+namespace wetgran::dem::io {
+
+// Format tag and version stored in the file's root attributes.
+inline constexpr const char* snapshotFormat = "wetgran-dem-snapshot";
+inline constexpr int snapshotFormatVersion = 1;
+
+// Writes `snapshot` to `path` (replacing it atomically), with the run's configuration
+// text, the code version and the particle diameter and density as metadata.
+void writeSnapshot(const std::string& path, const Snapshot& snapshot, const RunConfig& config);
+
+// Reads a file written by writeSnapshot. Throws std::runtime_error naming `path` if the
+// file is missing, truncated, not a snapshot, or its arrays disagree in length.
+Snapshot readSnapshot(const std::string& path);
+
+}  // namespace wetgran::dem::io
+
+namespace wetgran::dem {
+using io::readSnapshot;
+using io::writeSnapshot;
+}  // namespace wetgran::dem
