@@ -1,1 +1,2 @@
-# dem/geometry: adds its sources to wetgran_dem (see dem/CMakeLists.txt).
+# dem/geometry: split-bottom cell, rough walls, periodic boundaries; added to wetgran_dem.
+target_sources(wetgran_dem PRIVATE periodicBoundary.cpp)

@@ -1,1 +1,2 @@
-# dem/integration: adds its sources to wetgran_dem (see dem/CMakeLists.txt).
+# dem/integration: time integration of Eq. 4-5; added to wetgran_dem.
+target_sources(wetgran_dem PRIVATE velocityVerlet.cpp)

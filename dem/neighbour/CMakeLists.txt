@@ -1,1 +1,2 @@
-# dem/neighbour: adds its sources to wetgran_dem (see dem/CMakeLists.txt).
+# dem/neighbour: linked cells, Verlet list, contact history; added to wetgran_dem.
+target_sources(wetgran_dem PRIVATE neighbourList.cpp contactHistory.cpp)

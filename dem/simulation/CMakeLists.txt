@@ -1,1 +1,2 @@
-# dem/simulation: adds its sources to wetgran_dem (see dem/CMakeLists.txt).
+# dem/simulation: the generic DEM layer and the split-bottom protocol; added to wetgran_dem.
+target_sources(wetgran_dem PRIVATE demSystem.cpp)

@@ -2,3 +2,6 @@
 
 # dem/io and dem/config (owner: io helper)
 wetgran_add_test(test_io_snapshot SOURCES test_io_snapshot.cpp LIBS wetgran_dem)
+
+# physics of the engine (owner: engine helper)
+wetgran_add_test(test_collision SOURCES test_collision.cpp LIBS wetgran_dem)

@@ -1,0 +1,66 @@
+#pragma once
+// Per-contact history (tangential spring chi, rolling and torsion springs, the
+// capillary bridge's state) stored beside the neighbour list, one entry per listed
+// pair, and carried across list rebuilds, re-sorting and seam crossings through a
+// canonical form keyed by the particles' stable ids (PairHistory).
+//
+// Canonical form: the springs are those of the particle with the lower id relative to
+// the other, expressed in the frame of the lower-id particle's own (home) position.
+// In the list, a pair (i, j, image) stores them for i relative to j in i's frame,
+// j being seen through `image`; the conversion flips the sign when id_i > id_j and
+// rotates through the image when the lower-id particle is the imaged one.
+//
+// Wall contacts use the same record with idHigh = wallHistoryId(w).
+#include <cstdint>
+#include <vector>
+
+#include "dem/core/particles.hpp"
+#include "dem/geometry/periodicBoundary.hpp"
+#include "dem/neighbour/neighbourList.hpp"
+#include "dem/simulation/simulationState.hpp"
+
+namespace wetgran::dem {
+
+constexpr std::uint64_t kWallHistoryIdBase = ~std::uint64_t(0) - 1023;
+inline std::uint64_t wallHistoryId(std::size_t wall) { return kWallHistoryIdBase + wall; }
+
+// History arrays aligned with a NeighbourList.
+struct PairHistoryArrays {
+  std::vector<Vec3> tangential;
+  std::vector<Vec3> rolling;   // empty unless rolling resistance is on
+  std::vector<Vec3> torsion;   // empty unless torsion resistance is on
+  std::vector<std::uint8_t> bridge;
+
+  void resize(std::size_t n, bool withRolling, bool withTorsion);
+};
+
+// Wall contacts: (particle slot, wall index) with the tangential spring, global frame.
+struct WallContactList {
+  std::vector<std::uint32_t> particle;
+  std::vector<std::uint16_t> wall;
+  std::vector<Vec3> tangential;
+  std::size_t size() const { return particle.size(); }
+};
+
+// Appends the non-trivial histories of the list (and the wall contacts) in canonical form.
+void harvestHistories(const NeighbourList& list, const PairHistoryArrays& h,
+                      const WallContactList& walls, const std::vector<std::uint64_t>& id,
+                      const ImageTable& images, std::vector<PairHistory>& out);
+
+// Fills `h` (resized to the list) and the wall contacts' springs from canonical records;
+// pairs without a record start from zero.
+void distributeHistories(const std::vector<PairHistory>& records, const NeighbourList& list,
+                         PairHistoryArrays& h, WallContactList& walls,
+                         const std::vector<std::uint64_t>& id, const ImageTable& images,
+                         bool withRolling, bool withTorsion);
+
+// Rotates the records whose lower-id particle was moved through image `code` when it
+// was wrapped back into the home cell (idLow -> code, 0 = not wrapped).
+void rotateWrappedHistories(std::vector<PairHistory>& records,
+                            const std::vector<std::uint64_t>& wrappedIds,
+                            const std::vector<std::uint8_t>& wrappedCodes, const ImageTable& images);
+
+bool isTrivial(const PairHistory& h);
+void sortHistories(std::vector<PairHistory>& records);
+
+}  // namespace wetgran::dem

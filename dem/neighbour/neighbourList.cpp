@@ -1,0 +1,145 @@
+#include "dem/neighbour/neighbourList.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+namespace wetgran::dem {
+
+namespace {
+
+// A dense grid of cells over a bounding box; entries sorted by cell (counting sort,
+// stable, so the order inside a cell is the order of insertion).
+struct CellGrid {
+  Vec3 lo;
+  double inv = 1.0;
+  int nx = 1, ny = 1, nz = 1;
+  std::vector<std::uint32_t> cellStart;
+
+  void setUp(const std::vector<Vec3>& pts, double cellSize) {
+    Vec3 mn = Vec3::Constant(1e300), mx = Vec3::Constant(-1e300);
+    for (const Vec3& p : pts) {
+      mn = mn.cwiseMin(p);
+      mx = mx.cwiseMax(p);
+    }
+    if (pts.empty()) mn = mx = Vec3::Zero();
+    lo = mn;
+    // Cap the grid at ~8 cells per entry so a sparse box does not cost memory.
+    double size = cellSize;
+    for (;;) {
+      inv = 1.0 / size;
+      nx = std::max(1, int((mx.x() - mn.x()) * inv) + 1);
+      ny = std::max(1, int((mx.y() - mn.y()) * inv) + 1);
+      nz = std::max(1, int((mx.z() - mn.z()) * inv) + 1);
+      if (double(nx) * ny * nz <= 8.0 * double(pts.size()) + 64.0) break;
+      size *= 1.25;
+    }
+  }
+  int cx(double v) const { return std::min(nx - 1, std::max(0, int((v - lo.x()) * inv))); }
+  int cy(double v) const { return std::min(ny - 1, std::max(0, int((v - lo.y()) * inv))); }
+  int cz(double v) const { return std::min(nz - 1, std::max(0, int((v - lo.z()) * inv))); }
+  std::size_t cell(const Vec3& p) const {
+    return (std::size_t(cz(p.z())) * ny + cy(p.y())) * nx + cx(p.x());
+  }
+};
+
+}  // namespace
+
+NeighbourList buildNeighbourList(const NeighbourSearchInput& in) {
+  const auto& x = *in.positions;
+  const auto& rad = *in.radius;
+  const auto& mob = *in.mobility;
+  const std::size_t n = x.size();
+  const double rMax = n ? *std::max_element(rad.begin(), rad.end()) : 0.0;
+  const double cut = 2.0 * rMax + in.extraRange + in.skin;  // largest listed centre distance
+  const ImageTable images(in.periodic);
+
+  // Entries: every particle, plus images of those within `cut` of a seam face.
+  std::vector<Vec3> pts(x.begin(), x.end());
+  std::vector<std::uint32_t> who(n);
+  std::vector<std::uint8_t> code(n, 0);
+  std::iota(who.begin(), who.end(), 0u);
+  if (in.periodic.kind != PeriodicKind::none) {
+    for (std::size_t i = 0; i < n; ++i) {
+      // Near the lower face: its image one period up (+) lands beyond the upper face.
+      if (distanceToSeam(in.periodic, x[i], 0) < cut) {
+        pts.push_back(images.position(x[i], 1));
+        who.push_back(std::uint32_t(i));
+        code.push_back(1);
+      }
+      if (distanceToSeam(in.periodic, x[i], 1) < cut) {
+        pts.push_back(images.position(x[i], 2));
+        who.push_back(std::uint32_t(i));
+        code.push_back(2);
+      }
+    }
+  }
+
+  CellGrid grid;
+  grid.setUp(pts, cut);
+  const std::size_t ncell = std::size_t(grid.nx) * grid.ny * grid.nz;
+  std::vector<std::uint32_t> count(ncell + 1, 0);
+  std::vector<std::size_t> cellOf(pts.size());
+  for (std::size_t e = 0; e < pts.size(); ++e) {
+    cellOf[e] = grid.cell(pts[e]);
+    ++count[cellOf[e] + 1];
+  }
+  for (std::size_t c = 0; c < ncell; ++c) count[c + 1] += count[c];
+  std::vector<std::uint32_t> sorted(pts.size());
+  {
+    std::vector<std::uint32_t> fill(count.begin(), count.end() - 1);
+    for (std::size_t e = 0; e < pts.size(); ++e) sorted[fill[cellOf[e]]++] = std::uint32_t(e);
+  }
+
+  NeighbourList list;
+  list.rowStart.assign(n + 1, 0);
+  list.first.reserve(8 * n);
+  list.second.reserve(8 * n);
+  list.image.reserve(8 * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    list.rowStart[i] = list.first.size();
+    const Vec3& xi = x[i];
+    const int ix = grid.cx(xi.x()), iy = grid.cy(xi.y()), iz = grid.cz(xi.z());
+    for (int dz = -1; dz <= 1; ++dz) {
+      const int kz = iz + dz;
+      if (kz < 0 || kz >= grid.nz) continue;
+      for (int dy = -1; dy <= 1; ++dy) {
+        const int ky = iy + dy;
+        if (ky < 0 || ky >= grid.ny) continue;
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int kx = ix + dx;
+          if (kx < 0 || kx >= grid.nx) continue;
+          const std::size_t c = (std::size_t(kz) * grid.ny + ky) * grid.nx + kx;
+          for (std::uint32_t s = count[c]; s < count[c + 1]; ++s) {
+            const std::uint32_t e = sorted[s];
+            const std::uint32_t j = who[e];
+            if (j <= i) continue;  // half list; the seam pair is found from its lower slot
+            if (mob[i] != Mobility::free && mob[j] != Mobility::free) continue;
+            const double range = rad[i] + rad[j] + in.extraRange + in.skin;
+            if ((pts[e] - xi).squaredNorm() >= range * range) continue;
+            list.first.push_back(std::uint32_t(i));
+            list.second.push_back(j);
+            list.image.push_back(code[e]);
+          }
+        }
+      }
+    }
+  }
+  list.rowStart[n] = list.first.size();
+  return list;
+}
+
+std::vector<std::uint32_t> cellOrder(const std::vector<Vec3>& positions, double cellSize) {
+  CellGrid grid;
+  grid.setUp(positions, cellSize);
+  std::vector<std::size_t> key(positions.size());
+  for (std::size_t i = 0; i < positions.size(); ++i) key[i] = grid.cell(positions[i]);
+  std::vector<std::uint32_t> perm(positions.size());
+  std::iota(perm.begin(), perm.end(), 0u);
+  std::stable_sort(perm.begin(), perm.end(),
+                   [&](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; });
+  return perm;
+}
+
+}  // namespace wetgran::dem

@@ -1,0 +1,48 @@
+#pragma once
+// Linked cells and a Verlet list with a skin (half list: each pair once).
+//
+// Built from the reference positions of the last rebuild. A pair (i, j) is listed when
+// its surface gap is below `extraRange + skin`, where extraRange covers the longest
+// liquid bridge (s_crit), so bridges are seen until they rupture. The list is rebuilt
+// when some particle has moved more than skin/2 since (DemSystem). Pairs of two
+// kinematic (wall) particles are not listed.
+//
+// Order: pairs are grouped by their first particle i (CSR, rowStart), i < j in slot
+// order, which is what lets threads own particle ranges. Across a periodic seam, j is
+// replaced by the image that is within range, whose code is stored per pair.
+// The result depends only on the inputs (no hashing of addresses, no thread
+// interleaving), so a resumed run rebuilds the same list from the same reference
+// positions.
+#include <cstdint>
+#include <vector>
+
+#include "dem/core/particles.hpp"
+#include "dem/geometry/periodicBoundary.hpp"
+
+namespace wetgran::dem {
+
+struct NeighbourList {
+  std::vector<std::uint32_t> first;
+  std::vector<std::uint32_t> second;
+  std::vector<std::uint8_t> image;      // image code of `second` (periodicBoundary.hpp)
+  std::vector<std::size_t> rowStart;    // pairs of particle i: [rowStart[i], rowStart[i+1])
+
+  std::size_t size() const { return first.size(); }
+};
+
+struct NeighbourSearchInput {
+  const std::vector<Vec3>* positions = nullptr;
+  const std::vector<double>* radius = nullptr;
+  const std::vector<Mobility>* mobility = nullptr;
+  PeriodicBoundary periodic;
+  double extraRange = 0.0;  // [m] added to R_i + R_j (longest bridge)
+  double skin = 0.0;        // [m]
+};
+
+NeighbourList buildNeighbourList(const NeighbourSearchInput& in);
+
+// A permutation that puts particles in linked-cell order (z, then y, then x cells of
+// the given size; ties by current slot), for cache locality of the force loop.
+std::vector<std::uint32_t> cellOrder(const std::vector<Vec3>& positions, double cellSize);
+
+}  // namespace wetgran::dem

@@ -1,0 +1,100 @@
+#pragma once
+// The generic DEM layer below the split-bottom protocol: particles, the contact laws
+// (Eq. 6-12), a Verlet neighbour list with per-pair history, periodic boundaries
+// (none, a sector about z, or Cartesian in x), optional planar walls, kinematic wall
+// particles, and the time step (Eq. 4-5). Usable alone (the LIGGGHTS peer slab in
+// bench/, the capillary validation) or through Simulation (the split-bottom cell).
+//
+// Threads and determinism: threads own contiguous particle ranges (balanced by pair
+// count at each rebuild); a pair is computed by the owner of its first particle, and
+// contributions to particles of another range go to that thread's spill buffer, merged
+// afterwards in a fixed order. No atomics; for a fixed thread count every run gives
+// the same bits. See docs/dem-engine.md.
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "dem/config/parameters.hpp"
+#include "dem/core/particles.hpp"
+#include "dem/core/snapshot.hpp"
+#include "dem/geometry/periodicBoundary.hpp"
+#include "dem/geometry/planarWall.hpp"
+#include "dem/integration/velocityVerlet.hpp"
+#include "dem/simulation/simulationState.hpp"
+
+namespace wetgran::dem {
+
+struct DemSettings {
+  ContactParameters contact;
+  CapillaryParameters capillary;
+  Vec3 gravity = Vec3(0.0, 0.0, -9.81);
+  double timeStep = 0.0;    // [s]; 0 = t_c/50 of the lightest particle; > t_c/10 throws
+  double skin = 0.2e-3;     // Verlet skin [m]
+  int resortInterval = 1000;  // steps; particles re-sorted in cell order at the first
+                              // list rebuild after this many steps (0 = never)
+  int threads = 0;          // 0 = omp_get_max_threads()
+  PeriodicBoundary periodic;
+  std::vector<PlanarWall> walls;
+  WallMotion wallMotion;    // motion of the Mobility::rotatingWall particles
+};
+
+// What the neighbour list and scheduling need to continue bit for bit.
+struct DemListState {
+  std::vector<Vec3> reference;  // positions at the last rebuild, slot order
+  std::int64_t stepsSinceResort = 0;
+};
+
+class DemSystem {
+ public:
+  // Fresh start: particles in any order; their force/torque are computed here.
+  DemSystem(const DemSettings& settings, Particles particles);
+  // Continuation: particles (with force/torque of the last step), canonical histories
+  // and the list state exactly as exported by exportState().
+  DemSystem(const DemSettings& settings, Particles particles,
+            const std::vector<PairHistory>& histories, const DemListState& list);
+  ~DemSystem();
+  DemSystem(DemSystem&&) noexcept;
+  DemSystem& operator=(DemSystem&&) noexcept;
+
+  void step();                   // one time step
+  void run(std::int64_t steps);  // `steps` time steps
+
+  const Particles& particles() const;
+  // Direct access for set-up (e.g. setting velocities); call refreshForces() after
+  // moving particles or changing the walls' motion so that the next step is consistent.
+  Particles& mutableParticles();
+  void refreshForces();  // rebuild the list and recompute forces at the current state
+
+  void setWallMotion(const WallMotion& motion);  // takes effect from the next step
+  const WallMotion& wallMotion() const;
+  void setWallVelocity(std::size_t wall, const Vec3& velocity);  // planar wall's surface
+
+  double timeStep() const;
+  double time() const;          // simulated time since construction (or as restored)
+  void setTime(double t);
+  std::int64_t stepCount() const;
+  int threads() const;
+
+  // Diagnostics.
+  double kineticEnergy() const;  // translational + rotational, free particles [J]
+  std::size_t freeParticleCount() const;
+  std::size_t pairCount() const;        // listed pairs
+  std::size_t contactCount() const;     // pairs with delta > 0 (incl. wall particles)
+  std::size_t bridgeCount() const;      // intact capillary bridges
+  std::size_t rebuildCount() const;
+  std::size_t memoryBytes() const;      // particles + list + histories
+
+  // Export for checkpoints (canonical histories sorted by id pair).
+  std::vector<PairHistory> histories() const;
+  DemListState listState() const;
+
+  // Interacting pairs now (contacts and intact bridges), forces evaluated at the current
+  // positions, velocities and springs; indices are current slots.
+  std::vector<ContactRecord> contacts() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace wetgran::dem
