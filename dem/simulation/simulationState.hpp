@@ -31,6 +31,12 @@ struct SimulationState {
   double time = 0.0;        // simulated time [s]
   double phaseStartTime = 0.0;  // simulated time at which the current phase began [s]
   double wallAngle = 0.0;   // rotation angle of the rotating walls [rad]
+  // Neighbour-list state (dem/simulation/demSystem.hpp): the positions at the last list
+  // rebuild (slot order) and the steps since the last spatial re-sort. With them a
+  // resumed run rebuilds exactly the list the uninterrupted run is using, so the force
+  // sums keep their order and the continuation is bit-identical.
+  std::vector<Vec3> neighbourReference;
+  std::int64_t stepsSinceResort = 0;
 };
 
 }  // namespace wetgran::dem
