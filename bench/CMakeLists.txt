@@ -1,1 +1,23 @@
-# Benchmarks: each prints its own figures (docs/performance.md).
+# Benchmarks: each prints its own figures (docs/performance.md). Not a ctest test:
+# timings belong here, never in the unit tests.
+add_library(wetgran_bench STATIC
+  benchReport.cpp
+  liggghtsData.cpp
+  liggghtsRunner.cpp
+  machine.cpp
+  peerBenchmark.cpp
+  peerInput.cpp
+  peerSlab.cpp
+  slabSettle.cpp)
+target_link_libraries(wetgran_bench PUBLIC wetgran_dem)
+# The instruction set the benchmark reports is the one its own translation units were
+# compiled for; the global compile options (CMakeLists.txt) give the library the same.
+if(WETGRAN_NATIVE)
+  target_compile_definitions(wetgran_bench PUBLIC WETGRAN_NATIVE_BUILD=1)
+endif()
+
+add_executable(wetgran-bench wetgranBench.cpp)
+target_link_libraries(wetgran-bench PRIVATE wetgran_bench CLI11::CLI11)
+target_compile_definitions(wetgran-bench PRIVATE
+  WETGRAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  WETGRAN_BINARY_DIR="${CMAKE_BINARY_DIR}")

@@ -1,0 +1,124 @@
+#include "bench/liggghtsRunner.hpp"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cctype>
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace wetgran::bench {
+namespace {
+
+std::vector<std::string> words(const std::string& line) {
+  std::istringstream in(line);
+  std::vector<std::string> out;
+  for (std::string w; in >> w;) out.push_back(w);
+  return out;
+}
+
+std::string tailOf(const std::string& path, std::size_t chars) {
+  std::ifstream in(path);
+  std::stringstream all;
+  all << in.rdbuf();
+  const std::string text = all.str();
+  return text.size() > chars ? text.substr(text.size() - chars) : text;
+}
+
+}  // namespace
+
+std::optional<std::string> findExecutable(const std::string& name) {
+  const char* path = std::getenv("PATH");
+  if (!path) return std::nullopt;
+  std::istringstream dirs(path);
+  for (std::string dir; std::getline(dirs, dir, ':');) {
+    const std::string candidate = (dir.empty() ? "." : dir) + "/" + name;
+    if (::access(candidate.c_str(), X_OK) == 0) return candidate;
+  }
+  return std::nullopt;
+}
+
+LiggghtsLog readLiggghtsLog(const std::string& logPath) {
+  std::ifstream in(logPath);
+  if (!in) throw std::runtime_error(logPath + ": cannot open the LIGGGHTS log");
+  LiggghtsLog log;
+  bool sawLoop = false;
+  int cnColumn = -1;       // column of "cnavg" in the current thermo block
+  double lastCn = -1;
+  for (std::string line; std::getline(in, line);) {
+    const std::vector<std::string> w = words(line);
+    if (w.empty()) continue;
+    // "Loop time of 32.7 on 1 procs for 3000 steps with 50000 atoms, ..."
+    if (w.size() >= 12 && w[0] == "Loop" && w[1] == "time" && w[2] == "of") {
+      log.loopSeconds = std::stod(w[3]);
+      log.processes = std::stoi(w[5]);
+      log.steps = std::stol(w[8]);
+      log.atoms = std::stol(w[11]);
+      log.contactsPerParticle = lastCn;
+      sawLoop = true;
+      cnColumn = -1;
+    } else if (w.size() >= 6 && w[0] == "Memory" && w[1] == "usage") {
+      log.memoryMbytesPerProcess = std::stod(w[5]);  // "... per processor = M Mbytes"
+    } else if (w.size() >= 5 && w[0] == "Neighbor" && w[1] == "list" && w[2] == "builds") {
+      log.neighbourBuilds = std::stol(w[4]);
+    } else if (w[0] == "Step") {
+      cnColumn = -1;
+      for (std::size_t c = 0; c < w.size(); ++c)
+        if (w[c] == "cnavg" || w[c] == "c_cnavg") cnColumn = static_cast<int>(c);
+    } else if (cnColumn >= 0 && static_cast<int>(w.size()) > cnColumn &&
+               std::isdigit(static_cast<unsigned char>(w[0][0]))) {
+      try {
+        lastCn = std::stod(w[cnColumn]);
+      } catch (const std::exception&) {
+        // a line of another kind that happens to start with a digit
+      }
+    }
+  }
+  if (!sawLoop) throw std::runtime_error(logPath + ": no 'Loop time of' line (did the run finish?)");
+  return log;
+}
+
+LiggghtsLog runLiggghts(const LiggghtsJob& job) {
+  const auto liggghts = findExecutable("liggghts");
+  if (!liggghts) throw std::runtime_error("liggghts is not on PATH");
+  std::vector<std::string> args;
+  if (job.processes > 1) {
+    const auto mpirun = findExecutable("mpirun");
+    if (!mpirun) throw std::runtime_error("mpirun is not on PATH (needed for 2 processes)");
+    // Open MPI refuses to run as root without the flag; it is harmless otherwise.
+    args = {*mpirun, "--allow-run-as-root", "-np", std::to_string(job.processes)};
+  }
+  args.insert(args.end(), {*liggghts, "-in", job.input, "-log", job.logFile, "-echo", "none"});
+  for (const auto& [name, value] : job.variables) args.insert(args.end(), {"-var", name, value});
+  const std::string screen = job.workDir + "/" + job.logFile + ".screen";
+
+  const pid_t pid = ::fork();
+  if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
+  if (pid == 0) {
+    const int fd = ::open(screen.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd < 0 || ::chdir(job.workDir.c_str()) != 0) ::_exit(127);
+    ::dup2(fd, STDOUT_FILENO);
+    ::dup2(fd, STDERR_FILENO);
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    ::execv(argv[0], argv.data());
+    ::_exit(127);
+  }
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    throw std::runtime_error("LIGGGHTS failed (" + args.front() + " -in " + job.input +
+                             " in " + job.workDir + "); the end of its output:\n" +
+                             tailOf(screen, 1500));
+  return readLiggghtsLog(job.workDir + "/" + job.logFile);
+}
+
+}  // namespace wetgran::bench

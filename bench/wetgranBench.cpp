@@ -1,0 +1,103 @@
+// wetgran-bench: particle-steps per second in a dense, sheared state at 1 and 2 threads,
+// contacts and memory per particle, for the LIGGGHTS peer slab (with LIGGGHTS run on
+// the same packing where it is installed) and for the quick and quarter presets.
+// What it measures and how to read it: docs/performance.md.
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+#include <sstream>
+
+#include "bench/benchReport.hpp"
+#include "bench/machine.hpp"
+#include "bench/peerBenchmark.hpp"
+#include "dem/core/version.hpp"
+
+using namespace wetgran::bench;
+
+namespace {
+
+std::vector<int> parseThreads(const std::string& list) {
+  std::vector<int> out;
+  std::stringstream in(list);
+  for (std::string item; std::getline(in, item, ',');) {
+    const int t = std::stoi(item);
+    if (t < 1) throw CLI::ValidationError("--threads", "thread counts must be >= 1");
+    out.push_back(t);
+  }
+  if (out.empty()) throw CLI::ValidationError("--threads", "give at least one thread count");
+  return out;
+}
+
+void printHeader(const std::vector<int>& threads) {
+  std::cout << "wetgran-bench " << wetgran::versionString() << "\n"
+            << "  build: " << compiledInstructionSet() << "; this CPU offers "
+            << cpuInstructionSet() << " (" << cpuModel() << ", " << logicalCpus()
+            << " logical CPUs)\n"
+            << "  load average at start: " << loadAverage1min()
+            << ". The machine may be shared: timings are medians of interleaved runs, and\n"
+            << "  ratios are formed from runs of this one invocation only.\n"
+            << "  threads:";
+  for (int t : threads) std::cout << " " << t;
+  std::cout << " (wetgran: OpenMP threads; LIGGGHTS: MPI processes)\n\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"wetgran-bench: DEM throughput in a dense, sheared state (docs/performance.md)"};
+  PeerBenchOptions peer;
+  peer.peerDir = WETGRAN_SOURCE_DIR "/bench/peer";
+  peer.workDir = WETGRAN_BINARY_DIR "/bench-work";
+  std::string threadList = "1,2";
+  bool noLiggghts = false, noPeer = false;
+  app.add_option("--peer-dir", peer.peerDir, "folder with the peer's in.settle and in.bench")
+      ->capture_default_str();
+  app.add_option("--work", peer.workDir,
+                 "folder for LIGGGHTS' runs and the settled packing (outside the repository)")
+      ->capture_default_str();
+  app.add_option("--nrep", peer.nrep, "copies of the 10 000-particle slab along x (N = 10 000 nrep)")
+      ->check(CLI::Range(1, 100))->capture_default_str();
+  app.add_option("--npre", peer.npre, "untimed steps into the sheared state")
+      ->check(CLI::Range(0, 10000000))->capture_default_str();
+  app.add_option("--nbench", peer.nbench, "timed steps per run")
+      ->check(CLI::Range(1, 10000000))->capture_default_str();
+  app.add_option("--reps", peer.reps, "runs per code and thread count (medians are printed)")
+      ->check(CLI::Range(1, 50))->capture_default_str();
+  app.add_option("--threads", threadList, "comma-separated thread counts")->capture_default_str();
+  app.add_flag("--no-liggghts", noLiggghts, "do not run LIGGGHTS even where it is installed");
+  app.add_flag("--no-peer", noPeer, "skip the peer slab");
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    peer.threads = parseThreads(threadList);
+    peer.withLiggghts = !noLiggghts;
+    printHeader(peer.threads);
+
+    std::vector<ThroughputRow> rows;
+    std::vector<SystemFigures> figures;
+    std::vector<std::string> notes;
+    if (!noPeer) {
+      const PeerBenchResult r = runPeerBenchmark(peer, std::cerr);
+      rows.insert(rows.end(), r.rows.begin(), r.rows.end());
+      figures.push_back(r.figures);
+      notes.push_back("peer slab packing: " + r.packingSource);
+      notes.push_back("peer slab: " + std::to_string(peer.npre) + " untimed steps from the packing, then " +
+                      std::to_string(peer.nbench) + " timed steps per run, " +
+                      std::to_string(peer.reps) + " runs per code and thread count");
+      if (!r.liggghtsRan) notes.push_back(r.liggghtsNote);
+    }
+    std::cout << "particle-steps per second (all particles, glued ones included, as LIGGGHTS "
+                 "counts them)\n";
+    printThroughputTable(std::cout, rows);
+    std::cout << "\nratios (same run)\n";
+    for (const SystemFigures& f : figures) printRatios(std::cout, rows, f.system, peer.threads);
+    std::cout << "\nper system\n";
+    for (const SystemFigures& f : figures) printSystemFigures(std::cout, f);
+    std::cout << "\nnotes\n";
+    for (const std::string& n : notes) std::cout << "  " << n << "\n";
+  } catch (const std::exception& e) {
+    std::cerr << "wetgran-bench: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
