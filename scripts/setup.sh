@@ -48,7 +48,8 @@ fi
 cmake_args=(-DCMAKE_BUILD_TYPE="$build_type" -DWETGRAN_NATIVE="$native")
 if [ "$with_openfoam" -eq 1 ]; then
   "$root/scripts/setup-openfoam.sh"
-  cmake_args+=(-DWETGRAN_OPENFOAM=ON)
+  cmake_args+=(-DWETGRAN_OPENFOAM=ON
+               -DWETGRAN_OPENFOAM_HEADERS="$("$root/scripts/setup-openfoam.sh" --print-cache)/OpenFOAM")
 fi
 
 cmake -S "$root" -B "$build_dir" "${cmake_args[@]}"
