@@ -1,1 +1,16 @@
-# dem/coarse_graining: adds its sources to wetgran_dem (see dem/CMakeLists.txt).
+# dem/coarse_graining: the micro-macro transition (paper 4.1) as its own library:
+# coordinate system (cylindricalGrid), kernels, field set (cellSums), derived fields,
+# strain rate (Eq. 16), shear bands (Eq. 21), time averaging, and the fields file.
+add_library(wetgran_coarse_graining STATIC
+  cylindricalGrid.cpp
+  kernel.cpp
+  cellSums.cpp
+  strainRate.cpp
+  shearBand.cpp
+  fields.cpp
+  timeAverage.cpp
+  fieldsFile.cpp
+  fieldsCompanions.cpp)
+target_include_directories(wetgran_coarse_graining PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(wetgran_coarse_graining PUBLIC wetgran_dem Eigen3::Eigen
+                      PRIVATE hdf5::hdf5 PkgConfig::GSL)

@@ -1,1 +1,13 @@
-# Tests of the coarse_graining module: see tests/CMakeLists.txt for wetgran_add_test().
+# Tests of the coarse-graining module (dem/coarse_graining); see tests/CMakeLists.txt
+# for wetgran_add_test(). Every case runs in well under a second.
+wetgran_add_test(test_coarse_graining
+  SOURCES
+    test_contactStress.cpp
+    test_strainRate.cpp
+    test_solidFraction.cpp
+    test_conservation.cpp
+    test_kernelAgreement.cpp
+    test_shearBand.cpp
+    test_timeAverage.cpp
+    test_fieldsFile.cpp
+  LIBS wetgran_coarse_graining)

@@ -1,0 +1,139 @@
+#include "dem/coarse_graining/cellSums.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace wetgran::dem::cg {
+
+namespace {
+constexpr double pi = 3.14159265358979323846;
+
+void checkSnapshot(const Snapshot& s) {
+  const std::size_t n = s.id.size();
+  auto check = [&](std::size_t size, const char* name) {
+    if (size != n) {
+      std::ostringstream msg;
+      msg << "coarse graining: snapshot at t = " << s.time << " s has " << size << " entries in '"
+          << name << "' but " << n << " particle ids";
+      throw std::invalid_argument(msg.str());
+    }
+  };
+  check(s.mobility.size(), "mobility");
+  check(s.radius.size(), "radius");
+  check(s.mass.size(), "mass");
+  check(s.position.size(), "position");
+  check(s.velocity.size(), "velocity");
+  for (std::size_t c = 0; c < s.contacts.size(); ++c) {
+    const ContactRecord& k = s.contacts[c];
+    if (k.i >= n || k.j >= n || k.i == k.j) {
+      std::ostringstream msg;
+      msg << "coarse graining: snapshot at t = " << s.time << " s, contact " << c << " joins particles "
+          << k.i << " and " << k.j << " but there are " << n << " particles";
+      throw std::invalid_argument(msg.str());
+    }
+  }
+}
+
+// Deposits one contact half: particle at x, force f on it, branch vector l to the
+// contact point, capillary part fc. The moment -f (x) l is compressive-positive
+// (Luding 2008): a repulsive contact gives a positive pressure.
+void depositHalf(const Vec3& x, const Vec3& f, const Vec3& fc, const Vec3& l, double pointWeight,
+                 const CylindricalGrid& grid, const Kernel& kernel, CellSums& sums,
+                 std::vector<CellWeight>& w) {
+  const Vec3 p = x;
+  const Mat3 q = cylindricalBasis(p);
+  const Vec3 fl = q * f, fcl = q * fc, ll = q * l;
+  const Mat3 moment = -(fl * ll.transpose());
+  const Mat3 capMoment = -(fcl * ll.transpose());
+  kernel.weights(grid, radialCoordinate(p), p.z(), w);
+  for (const CellWeight& cw : w) {
+    sums.contactMoment[cw.cell] += pointWeight * cw.weight * moment;
+    sums.capillaryMoment[cw.cell] += pointWeight * cw.weight * capMoment;
+  }
+}
+
+void depositContactHalf(const Vec3& centre, const Vec3& f, const Vec3& fc, const Vec3& l,
+                        const CylindricalGrid& grid, const Kernel& kernel, CellSums& sums,
+                        std::vector<CellWeight>& w) {
+  if (kernel.kind() == AveragingKernel::centreInVolume) {
+    depositHalf(centre, f, fc, l, 1.0, grid, kernel, sums, w);
+    return;
+  }
+  // Line integral int_0^1 psi(x + s l) ds (Weinhart et al. 2012, Eq. 30), midpoint rule;
+  // each point expresses f (x) l in the local basis of that point.
+  const std::size_t n = branchQuadraturePoints(l.norm(), grid, kernel);
+  const double weight = 1.0 / static_cast<double>(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double s = (static_cast<double>(k) + 0.5) * weight;
+    depositHalf(centre + s * l, f, fc, l, weight, grid, kernel, sums, w);
+  }
+}
+}  // namespace
+
+CellSums::CellSums(std::size_t cells)
+    : count(cells, 0.0),
+      mass(cells, 0.0),
+      volume(cells, 0.0),
+      momentum(cells, Vec3::Zero()),
+      angularMomentum(cells, 0.0),
+      velocityFlux(cells, Mat3::Zero()),
+      contactMoment(cells, Mat3::Zero()),
+      capillaryMoment(cells, Mat3::Zero()) {}
+
+void CellSums::add(const CellSums& o) {
+  if (o.size() != size()) throw std::invalid_argument("coarse graining: adding sums of different grids");
+  for (std::size_t c = 0; c < size(); ++c) {
+    count[c] += o.count[c];
+    mass[c] += o.mass[c];
+    volume[c] += o.volume[c];
+    momentum[c] += o.momentum[c];
+    angularMomentum[c] += o.angularMomentum[c];
+    velocityFlux[c] += o.velocityFlux[c];
+    contactMoment[c] += o.contactMoment[c];
+    capillaryMoment[c] += o.capillaryMoment[c];
+  }
+}
+
+std::size_t branchQuadraturePoints(double length, const CylindricalGrid& grid, const Kernel& kernel) {
+  const double resolution = std::min({grid.radialSize(), grid.verticalSize(), kernel.width()}) / 4.0;
+  const double n = std::ceil(length / resolution);
+  return static_cast<std::size_t>(std::clamp(n, 1.0, 64.0));
+}
+
+void depositSnapshot(const Snapshot& s, const CylindricalGrid& grid, const Kernel& kernel, CellSums& sums) {
+  checkSnapshot(s);
+  if (sums.size() != grid.size()) throw std::invalid_argument("coarse graining: sums do not match the grid");
+  std::vector<CellWeight> w;
+  w.reserve(64);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.mobility[i] != Mobility::free) continue;
+    const Vec3& x = s.position[i];
+    const double r = radialCoordinate(x);
+    kernel.weights(grid, r, x.z(), w);
+    if (w.empty()) continue;
+    const Vec3 v = cylindricalBasis(x) * s.velocity[i];
+    const double m = s.mass[i];
+    const double vol = 4.0 / 3.0 * pi * s.radius[i] * s.radius[i] * s.radius[i];
+    const double omega = r > 0.0 ? v.y() / r : 0.0;
+    const Mat3 flux = m * v * v.transpose();
+    for (const CellWeight& cw : w) {
+      sums.count[cw.cell] += cw.weight;
+      sums.mass[cw.cell] += cw.weight * m;
+      sums.volume[cw.cell] += cw.weight * vol;
+      sums.momentum[cw.cell] += cw.weight * m * v;
+      sums.angularMomentum[cw.cell] += cw.weight * m * omega;
+      sums.velocityFlux[cw.cell] += cw.weight * flux;
+    }
+  }
+  for (const ContactRecord& k : s.contacts) {
+    const bool freeI = s.mobility[k.i] == Mobility::free;
+    const bool freeJ = s.mobility[k.j] == Mobility::free;
+    if (!freeI && !freeJ) continue;
+    depositContactHalf(s.position[k.i], k.force, k.capillaryForce, k.branchI, grid, kernel, sums, w);
+    depositContactHalf(s.position[k.j], -k.force, -k.capillaryForce, k.branchJ, grid, kernel, sums, w);
+  }
+}
+
+}  // namespace wetgran::dem::cg

@@ -1,0 +1,65 @@
+#pragma once
+// The coarse-grained fields of one run (paper 4.1): the (r, z) grid, Eq. 13-15 per cell,
+// the derived fields of Eq. 16-20 and mu = |tau|/p, quality flags, and the shear-band
+// fits of Eq. 21 per height. Written by fieldsFile (layout in docs/file-formats.md).
+#include <cstdint>
+#include <vector>
+
+#include "dem/coarse_graining/cellSums.hpp"
+#include "dem/coarse_graining/cylindricalBasis.hpp"
+#include "dem/coarse_graining/cylindricalGrid.hpp"
+#include "dem/coarse_graining/shearBand.hpp"
+#include "dem/config/parameters.hpp"
+
+namespace wetgran::dem::cg {
+
+// Flag bits of a cell (docs/file-formats.md). Flagged cells stay in the output.
+enum CellFlag : std::uint32_t {
+  tooFewParticles = 1u,  // time-averaged count below averaging.minParticles
+  lowStrainRate = 2u,    // gammadot below averaging.minStrainRate (quasi-static)
+  wallLayer = 4u,        // centre closer than averaging.wallExclusion to a wall
+  notFinite = 8u,        // some field of the cell is NaN or infinite
+};
+
+struct Fields {
+  CylindricalGrid grid;
+  std::size_t samples = 0;
+  double timeStart = 0.0, timeEnd = 0.0;  // shear times of the first and last sample [s]
+  double angularVelocity = 0.0;           // Omega of the rotating walls [rad/s]
+  double particleDiameter = 0.0;          // d_P in Eq. 20 [m]
+  double particleDensity = 0.0;           // rho_P in Eq. 20 [kg/m^3]
+
+  // Per cell, in the grid's order (r fastest). Vectors and tensors in (r, phi, z).
+  std::vector<double> r, z, volume;
+  std::vector<double> count;          // free particles seen, time-averaged
+  std::vector<double> phi;            // solid fraction (Eq. 13)
+  std::vector<Vec3> velocity;         // u (Eq. 14)
+  std::vector<double> omega;          // u_phi / r, mass-weighted [rad/s]
+  std::vector<Mat3> stress;           // sigma = kinetic + contact (Eq. 15), compressive positive [Pa]
+  std::vector<Mat3> kineticStress;    // its kinetic part
+  std::vector<Mat3> capillaryStress;  // the part of the contact stress from capillary forces
+  std::vector<double> gammadot;       // Eq. 16 [1/s]
+  std::vector<double> tau;            // |tau| (Eq. 17) [Pa]
+  std::vector<double> p;              // Eq. 18 [Pa]
+  std::vector<double> eta;            // Eq. 19 [Pa s]
+  std::vector<double> I;              // Eq. 20
+  std::vector<double> mu;             // |tau| / p
+  std::vector<std::uint32_t> flags;   // CellFlag bits
+
+  std::vector<ShearBandFit> shearBands;  // one per row of cells, bottom to top
+
+  explicit Fields(const CylindricalGrid& g);
+};
+
+// Eq. 13-20, flags and shear bands from sums over `samples` snapshots.
+Fields deriveFields(const CellSums& sums, std::size_t samples, const CylindricalGrid& grid,
+                    const RunConfig& config);
+
+// |tau| from the symmetric part of sigma: sqrt(sigma_rphi^2 + sigma_zphi^2) (Eq. 17).
+double shearStressMagnitude(const Mat3& sigma);
+
+// Eq. 21 at every row of `fields` from the cells that hold enough particles.
+std::vector<ShearBandFit> fitShearBands(const Fields& fields, double minParticles, double rInner,
+                                        double rOuter);
+
+}  // namespace wetgran::dem::cg

@@ -1,0 +1,58 @@
+#include "dem/coarse_graining/fieldsCompanions.hpp"
+
+#include <sstream>
+
+#include "dem/io/atomicWrite.hpp"
+
+namespace wetgran::dem::cg {
+
+namespace {
+void attribute(std::ostream& out, const std::string& h5, const char* name, const char* type, std::size_t n,
+               std::size_t components, const char* numberType = "Float", int precision = 8) {
+  out << "      <Attribute Name=\"" << name << "\" AttributeType=\"" << type << "\" Center=\"Cell\">\n"
+      << "        <DataItem Dimensions=\"" << n;
+  if (components > 1) out << " " << components;
+  out << "\" NumberType=\"" << numberType << "\" Precision=\"" << precision << "\" Format=\"HDF\">" << h5
+      << ":/cells/" << name << "</DataItem>\n"
+      << "      </Attribute>\n";
+}
+}  // namespace
+
+void writeFieldsXdmf(const std::string& path, const std::string& h5, const Fields& f) {
+  const CylindricalGrid& g = f.grid;
+  const std::size_t n = g.size(), nodes = (g.radialCount() + 1) * (g.verticalCount() + 1);
+  std::ostringstream out;
+  out << "<?xml version=\"1.0\" ?>\n"
+      << "<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
+      << "<!-- wetgran coarse-grained fields: cells of the (r, z) grid drawn in the x-y plane (x = r, y = z);\n"
+      << "     vectors and tensors in the local basis (r, phi, z). Layout: docs/file-formats.md. -->\n"
+      << "<Xdmf Version=\"2.0\">\n  <Domain>\n    <Grid Name=\"fields\" GridType=\"Uniform\">\n"
+      << "      <Time Value=\"" << f.timeEnd << "\"/>\n"
+      << "      <Topology TopologyType=\"Quadrilateral\" NumberOfElements=\"" << n << "\">\n"
+      << "        <DataItem Dimensions=\"" << n << " 4\" NumberType=\"Int\" Precision=\"4\" Format=\"HDF\">" << h5
+      << ":/xdmf/quads</DataItem>\n      </Topology>\n"
+      << "      <Geometry GeometryType=\"XYZ\">\n"
+      << "        <DataItem Dimensions=\"" << nodes << " 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << h5
+      << ":/xdmf/nodes</DataItem>\n      </Geometry>\n";
+  for (const char* name : {"phi", "gammadot", "tau", "p", "eta", "I", "mu", "count", "omega", "volume"})
+    attribute(out, h5, name, "Scalar", n, 1);
+  attribute(out, h5, "flags", "Scalar", n, 1, "UInt", 4);
+  attribute(out, h5, "u", "Vector", n, 3);
+  attribute(out, h5, "sigma", "Tensor", n, 9);
+  attribute(out, h5, "sigmaKinetic", "Tensor", n, 9);
+  attribute(out, h5, "sigmaCapillary", "Tensor", n, 9);
+  out << "    </Grid>\n  </Domain>\n</Xdmf>\n";
+  io::writeTextAtomically(path, out.str());
+}
+
+void writeCellsCsv(const std::string& path, const Fields& f) {
+  std::ostringstream out;
+  out.precision(10);
+  out << "r,z,phi,gammadot,tau,p,eta,I,mu,count,flags\n";
+  for (std::size_t c = 0; c < f.grid.size(); ++c)
+    out << f.r[c] << ',' << f.z[c] << ',' << f.phi[c] << ',' << f.gammadot[c] << ',' << f.tau[c] << ',' << f.p[c]
+        << ',' << f.eta[c] << ',' << f.I[c] << ',' << f.mu[c] << ',' << f.count[c] << ',' << f.flags[c] << '\n';
+  io::writeTextAtomically(path, out.str());
+}
+
+}  // namespace wetgran::dem::cg

@@ -1,0 +1,30 @@
+#pragma once
+// The coarse-grained fields file (layout: docs/file-formats.md, "Coarse-grained fields"):
+// fields.h5 (HDF5: /grid, /cells flat table, /shearBand, /xdmf mesh, /metadata),
+// fields.xdmf beside it (ParaView opens it directly: the cells as quadrilaterals in the
+// r-z plane, x = r, y = z) and cells.csv in the same folder (the flat table for the
+// fitting layer). All three are written to a temporary name and renamed, so a crash
+// never leaves a half-written file under the final name.
+#include <string>
+
+#include "dem/coarse_graining/fields.hpp"
+#include "dem/config/parameters.hpp"
+
+namespace wetgran::dem::cg {
+
+// Writes h5Path, h5Path with extension .xdmf, and cells.csv in h5Path's folder.
+// Throws std::runtime_error naming the file that could not be written.
+void writeFields(const std::string& h5Path, const Fields& fields, const RunConfig& config);
+
+// Reads a fields file back (everything writeFields stores except the config text).
+// Throws std::runtime_error naming the file and the missing or malformed item.
+Fields readFields(const std::string& h5Path);
+
+// The full TOML text of the run, from /metadata's `config` attribute.
+std::string readFieldsConfigText(const std::string& h5Path);
+
+// Paths of the companions writeFields puts beside h5Path.
+std::string xdmfPathFor(const std::string& h5Path);
+std::string csvPathFor(const std::string& h5Path);
+
+}  // namespace wetgran::dem::cg

@@ -1,0 +1,35 @@
+#pragma once
+// Shear bands of the split-bottom cell (Eq. 21, Fenistein & van Hecke 2003, Luding 2008):
+// at each height z the angular velocity profile is fitted by
+//   omega(r) / Omega = A + B erf((r - R_c) / W),
+// with GSL's trust-region Levenberg-Marquardt (gsl_multifit_nlinear). Standard errors
+// are sqrt(diag(J^T J)^-1 * chi^2 / (n - 4)), the usual scaling when the data carry
+// no error bars of their own.
+#include <cstddef>
+#include <vector>
+
+namespace wetgran::dem::cg {
+
+enum class ShearBandStatus : int {
+  converged = 0,
+  tooFewPoints = 1,   // fewer than 6 usable cells at this height
+  notConverged = 2,   // the solver stopped without meeting its tolerances
+  outsideGap = 3,     // converged, but R_c lies outside [r_i, r_o]: no band at this height
+};
+
+struct ShearBandFit {
+  double z = 0.0;            // height of the row of cells [m]
+  std::size_t points = 0;    // cells used
+  ShearBandStatus status = ShearBandStatus::tooFewPoints;
+  double A = 0.0, B = 0.0;   // dimensionless amplitudes (paper: A ~ B ~ 0.5)
+  double centre = 0.0;       // R_c [m]
+  double width = 0.0;        // W [m], always reported positive
+  double errorA = 0.0, errorB = 0.0, errorCentre = 0.0, errorWidth = 0.0;
+  double rmsResidual = 0.0;  // of omega/Omega
+};
+
+// Fits one profile: radii r [m] and omega/Omega at them. rInner, rOuter bound the gap.
+ShearBandFit fitShearBand(const std::vector<double>& r, const std::vector<double>& omegaRatio, double z,
+                          double rInner, double rOuter);
+
+}  // namespace wetgran::dem::cg

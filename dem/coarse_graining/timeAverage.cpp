@@ -1,0 +1,72 @@
+#include "dem/coarse_graining/timeAverage.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace wetgran::dem::cg {
+
+namespace {
+void require(bool ok, const char* key, double value, const char* expected) {
+  if (ok) return;
+  std::ostringstream msg;
+  msg << "coarse graining: " << key << " = " << value << " is not allowed (" << expected << ")";
+  throw std::invalid_argument(msg.str());
+}
+
+const RunConfig& validated(const RunConfig& c) {
+  const CoarseGrainingParameters& a = c.averaging;
+  require(a.start >= 0.0, "averaging.start", a.start, "must be >= 0 s");
+  require(a.end >= a.start, "averaging.end", a.end, "must be >= averaging.start");
+  require(a.interval > 0.0, "averaging.interval", a.interval, "must be > 0 s");
+  require(a.minParticles >= 0.0, "averaging.minParticles", a.minParticles, "must be >= 0");
+  require(a.minStrainRate >= 0.0, "averaging.minStrainRate", a.minStrainRate, "must be >= 0 1/s");
+  require(a.wallExclusion >= 0.0, "averaging.wallExclusion", a.wallExclusion, "must be >= 0 m");
+  require(c.material.diameter > 0.0, "material.diameter", c.material.diameter, "must be > 0 m");
+  require(c.material.density > 0.0, "material.density", c.material.density, "must be > 0 kg/m^3");
+  return c;
+}
+
+// Sampling instants may be missed by up to this fraction of the interval (the engine
+// reaches an instant only to within a time step).
+constexpr double samplingTolerance = 0.01;
+}  // namespace
+
+TimeAverage::TimeAverage(const RunConfig& config)
+    : config_(validated(config)),
+      grid_(CylindricalGrid::fromConfig(config)),
+      kernel_(Kernel::fromConfig(config)),
+      sums_(grid_.size()),
+      nextSample_(config.averaging.start) {}
+
+bool TimeAverage::wouldSample(double t) const {
+  const CoarseGrainingParameters& a = config_.averaging;
+  const double tol = samplingTolerance * a.interval;
+  return t >= nextSample_ - tol && t <= a.end + tol;
+}
+
+void TimeAverage::add(const Snapshot& s) {
+  if (!wouldSample(s.shearTime)) return;
+  depositSnapshot(s, grid_, kernel_, sums_);
+  if (samples_ == 0) firstTime_ = s.shearTime;
+  lastTime_ = s.shearTime;
+  ++samples_;
+  const CoarseGrainingParameters& a = config_.averaging;
+  const double k = std::floor((s.shearTime - a.start) / a.interval + samplingTolerance);
+  nextSample_ = a.start + (k + 1.0) * a.interval;
+}
+
+Fields TimeAverage::evaluate() const {
+  if (samples_ == 0) {
+    std::ostringstream msg;
+    msg << "coarse graining: no snapshot fell in the averaging window [" << config_.averaging.start << ", "
+        << config_.averaging.end << "] s of shear time (averaging.start, averaging.end)";
+    throw std::runtime_error(msg.str());
+  }
+  Fields f = deriveFields(sums_, samples_, grid_, config_);
+  f.timeStart = firstTime_;
+  f.timeEnd = lastTime_;
+  return f;
+}
+
+}  // namespace wetgran::dem::cg
