@@ -30,15 +30,17 @@ CylindricalGrid CylindricalGrid::fromConfig(const RunConfig& config) {
   const CellGeometry& cell = config.cell;
   const CoarseGrainingParameters& avg = config.averaging;
   const double gap = cell.outerRadius - cell.innerRadius;
-  if (!(gap > 0.0)) badKey("cell.outerRadius - cell.innerRadius", gap, "must be > 0");
-  if (!(cell.fillHeight > 0.0)) badKey("cell.fillHeight", cell.fillHeight, "must be > 0");
+  // Messages name the TOML keys (dem/config/configKeys.cpp) in their units.
+  constexpr double mm = 1e3;
+  if (!(gap > 0.0)) badKey("cell.outer_radius_mm", cell.outerRadius * mm, "must exceed cell.inner_radius_mm");
+  if (!(cell.fillHeight > 0.0)) badKey("cell.fill_height_mm", cell.fillHeight * mm, "must be > 0");
   if (!(avg.radialCellSize > 0.0) || avg.radialCellSize > gap)
-    badKey("averaging.radialCellSize", avg.radialCellSize, "must lie in (0, r_o - r_i]");
+    badKey("averaging.radial_cell_size_mm", avg.radialCellSize * mm, "must lie in (0, r_o - r_i]");
   const double height = gridHeightFactor * cell.fillHeight;
   if (!(avg.verticalCellSize > 0.0) || avg.verticalCellSize > height)
-    badKey("averaging.verticalCellSize", avg.verticalCellSize, "must lie in (0, 1.25 fill height]");
+    badKey("averaging.vertical_cell_size_mm", avg.verticalCellSize * mm, "must lie in (0, 1.25 x cell.fill_height_mm]");
   if (!(cell.sectorAngleDeg > 0.0) || cell.sectorAngleDeg > 360.0)
-    badKey("cell.sectorAngleDeg", cell.sectorAngleDeg, "must lie in (0, 360]");
+    badKey("cell.sector_angle_deg", cell.sectorAngleDeg, "must lie in (0, 360]");
   // Round to whole cells: the radial size so that cells end exactly at both walls.
   const auto nr = static_cast<std::size_t>(std::max(1.0, std::round(gap / avg.radialCellSize)));
   const auto nz = static_cast<std::size_t>(std::max(1.0, std::ceil(height / avg.verticalCellSize - 1e-9)));

@@ -107,7 +107,8 @@ std::vector<ShearBandFit> fitShearBands(const Fields& f, double minParticles, do
     std::vector<double> r, y;
     for (std::size_t ir = 0; ir < g.radialCount(); ++ir) {
       const std::size_t c = g.index(ir, iz);
-      if (f.count[c] >= minParticles && f.count[c] > 0.0 && std::isfinite(f.omega[c])) {
+      // Without a rotating wall (Omega = 0) there is no profile to normalise.
+      if (f.angularVelocity > 0.0 && f.count[c] >= minParticles && f.count[c] > 0.0 && std::isfinite(f.omega[c])) {
         r.push_back(f.r[c]);
         y.push_back(f.omega[c] / f.angularVelocity);
       }

@@ -1,5 +1,6 @@
 #include "dem/coarse_graining/fieldsCompanions.hpp"
 
+#include <cmath>
 #include <sstream>
 
 #include "dem/io/atomicWrite.hpp"
@@ -48,10 +49,15 @@ void writeFieldsXdmf(const std::string& path, const std::string& h5, const Field
 void writeCellsCsv(const std::string& path, const Fields& f) {
   std::ostringstream out;
   out.precision(10);
+  // One spelling for missing values whatever the sign bit: "nan" (strtod, pandas and
+  // std::stod all read it).
+  auto put = [&out](double v) -> std::ostream& { return std::isnan(v) ? out << "nan" : out << v; };
   out << "r,z,phi,gammadot,tau,p,eta,I,mu,count,flags\n";
-  for (std::size_t c = 0; c < f.grid.size(); ++c)
-    out << f.r[c] << ',' << f.z[c] << ',' << f.phi[c] << ',' << f.gammadot[c] << ',' << f.tau[c] << ',' << f.p[c]
-        << ',' << f.eta[c] << ',' << f.I[c] << ',' << f.mu[c] << ',' << f.count[c] << ',' << f.flags[c] << '\n';
+  for (std::size_t c = 0; c < f.grid.size(); ++c) {
+    for (double v : {f.r[c], f.z[c], f.phi[c], f.gammadot[c], f.tau[c], f.p[c], f.eta[c], f.I[c], f.mu[c], f.count[c]})
+      put(v) << ',';
+    out << f.flags[c] << '\n';
+  }
   io::writeTextAtomically(path, out.str());
 }
 

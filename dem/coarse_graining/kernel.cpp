@@ -25,8 +25,8 @@ const char* kernelName(AveragingKernel kind) {
 Kernel::Kernel(AveragingKernel kind, double width) : kind_(kind), width_(width) {
   if (kind_ != AveragingKernel::centreInVolume && !(width_ > 0.0)) {
     std::ostringstream msg;
-    msg << "coarse graining: averaging.kernelWidth = " << width_ << " is not allowed for the "
-        << kernelName(kind_) << " kernel (must be > 0 m)";
+    msg << "coarse graining: averaging.kernel_width_mm = " << width_ * 1e3 << " is not allowed for the "
+        << kernelName(kind_) << " kernel (must be > 0)";
     throw std::invalid_argument(msg.str());
   }
 }

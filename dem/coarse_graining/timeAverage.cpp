@@ -16,13 +16,14 @@ void require(bool ok, const char* key, double value, const char* expected) {
 
 const RunConfig& validated(const RunConfig& c) {
   const CoarseGrainingParameters& a = c.averaging;
-  require(a.start >= 0.0, "averaging.start", a.start, "must be >= 0 s");
-  require(a.end >= a.start, "averaging.end", a.end, "must be >= averaging.start");
-  require(a.interval > 0.0, "averaging.interval", a.interval, "must be > 0 s");
-  require(a.minParticles >= 0.0, "averaging.minParticles", a.minParticles, "must be >= 0");
-  require(a.minStrainRate >= 0.0, "averaging.minStrainRate", a.minStrainRate, "must be >= 0 1/s");
-  require(a.wallExclusion >= 0.0, "averaging.wallExclusion", a.wallExclusion, "must be >= 0 m");
-  require(c.material.diameter > 0.0, "material.diameter", c.material.diameter, "must be > 0 m");
+  // Keys and units as in the TOML file (dem/config/configKeys.cpp).
+  require(a.start >= 0.0, "averaging.start_s", a.start, "must be >= 0");
+  require(a.end >= a.start, "averaging.end_s", a.end, "must be >= averaging.start_s");
+  require(a.interval > 0.0, "averaging.interval_s", a.interval, "must be > 0");
+  require(a.minParticles >= 0.0, "averaging.min_particles", a.minParticles, "must be >= 0");
+  require(a.minStrainRate >= 0.0, "averaging.min_strain_rate_per_s", a.minStrainRate, "must be >= 0");
+  require(a.wallExclusion >= 0.0, "averaging.wall_exclusion_mm", a.wallExclusion * 1e3, "must be >= 0");
+  require(c.material.diameter > 0.0, "material.diameter_mm", c.material.diameter * 1e3, "must be > 0");
   require(c.material.density > 0.0, "material.density", c.material.density, "must be > 0 kg/m^3");
   return c;
 }
@@ -60,7 +61,7 @@ Fields TimeAverage::evaluate() const {
   if (samples_ == 0) {
     std::ostringstream msg;
     msg << "coarse graining: no snapshot fell in the averaging window [" << config_.averaging.start << ", "
-        << config_.averaging.end << "] s of shear time (averaging.start, averaging.end)";
+        << config_.averaging.end << "] s of shear time (averaging.start_s, averaging.end_s)";
     throw std::runtime_error(msg.str());
   }
   Fields f = deriveFields(sums_, samples_, grid_, config_);

@@ -19,7 +19,7 @@ namespace wetgran::dem::cg {
 
 class TimeAverage {
  public:
-  // Throws std::invalid_argument naming the [averaging] (or [cell]) key that is out of range.
+  // Throws std::invalid_argument naming the TOML key ([averaging], [cell], [material]) that is out of range.
   explicit TimeAverage(const RunConfig& config);
 
   // Returns nothing; a snapshot outside the window or before the next sampling

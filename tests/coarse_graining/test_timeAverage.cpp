@@ -97,21 +97,21 @@ TEST(TimeAverage, BadConfigurationNamesTheKey) {
     edit(c);
     return messageOf([&] { TimeAverage avg(c); });
   };
-  EXPECT_NE(keyIn([](RunConfig& c) { c.averaging.radialCellSize = 0.0; }).find("averaging.radialCellSize"), std::string::npos);
-  EXPECT_NE(keyIn([](RunConfig& c) { c.averaging.verticalCellSize = -1.0; }).find("averaging.verticalCellSize"), std::string::npos);
-  EXPECT_NE(keyIn([](RunConfig& c) { c.averaging.end = -1.0; }).find("averaging.end"), std::string::npos);
-  EXPECT_NE(keyIn([](RunConfig& c) { c.averaging.interval = 0.0; }).find("averaging.interval"), std::string::npos);
+  EXPECT_NE(keyIn([](RunConfig& c) { c.averaging.radialCellSize = 0.0; }).find("averaging.radial_cell_size_mm"), std::string::npos);
+  EXPECT_NE(keyIn([](RunConfig& c) { c.averaging.verticalCellSize = -1.0; }).find("averaging.vertical_cell_size_mm"), std::string::npos);
+  EXPECT_NE(keyIn([](RunConfig& c) { c.averaging.end = -1.0; }).find("averaging.end_s"), std::string::npos);
+  EXPECT_NE(keyIn([](RunConfig& c) { c.averaging.interval = 0.0; }).find("averaging.interval_s"), std::string::npos);
   EXPECT_NE(keyIn([](RunConfig& c) {
               c.averaging.kernel = AveragingKernel::lucy;
               c.averaging.kernelWidth = 0.0;
-            }).find("averaging.kernelWidth"), std::string::npos);
-  EXPECT_NE(keyIn([](RunConfig& c) { c.cell.outerRadius = c.cell.innerRadius; }).find("cell.outerRadius"), std::string::npos);
+            }).find("averaging.kernel_width_mm"), std::string::npos);
+  EXPECT_NE(keyIn([](RunConfig& c) { c.cell.outerRadius = c.cell.innerRadius; }).find("cell.outer_radius_mm"), std::string::npos);
   EXPECT_NE(keyIn([](RunConfig& c) { c.material.density = 0.0; }).find("material.density"), std::string::npos);
 }
 
 TEST(TimeAverage, BadSnapshotAndEmptyAverageAreReported) {
   TimeAverage avg(test::smallConfig());
-  EXPECT_NE(messageOf([&] { avg.evaluate(); }).find("averaging.start"), std::string::npos);
+  EXPECT_NE(messageOf([&] { avg.evaluate(); }).find("averaging.start_s"), std::string::npos);
   Snapshot s = sampleAt(0.0);
   s.radius.pop_back();
   EXPECT_NE(messageOf([&] { avg.add(s); }).find("'radius'"), std::string::npos);
