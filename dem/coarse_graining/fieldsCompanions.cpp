@@ -8,6 +8,10 @@
 namespace wetgran::dem::cg {
 
 namespace {
+// One spelling for missing values whatever the sign bit: "nan" (strtod, pandas, gnuplot
+// and std::stod all read it).
+std::ostream& putNumber(std::ostream& out, double v) { return std::isnan(v) ? out << "nan" : out << v; }
+
 void attribute(std::ostream& out, const std::string& h5, const char* name, const char* type, std::size_t n,
                std::size_t components, const char* numberType = "Float", int precision = 8) {
   out << "      <Attribute Name=\"" << name << "\" AttributeType=\"" << type << "\" Center=\"Cell\">\n"
@@ -49,14 +53,24 @@ void writeFieldsXdmf(const std::string& path, const std::string& h5, const Field
 void writeCellsCsv(const std::string& path, const Fields& f) {
   std::ostringstream out;
   out.precision(10);
-  // One spelling for missing values whatever the sign bit: "nan" (strtod, pandas and
-  // std::stod all read it).
-  auto put = [&out](double v) -> std::ostream& { return std::isnan(v) ? out << "nan" : out << v; };
+  auto put = [&out](double v) -> std::ostream& { return putNumber(out, v); };
   out << "r,z,phi,gammadot,tau,p,eta,I,mu,count,flags\n";
   for (std::size_t c = 0; c < f.grid.size(); ++c) {
     for (double v : {f.r[c], f.z[c], f.phi[c], f.gammadot[c], f.tau[c], f.p[c], f.eta[c], f.I[c], f.mu[c], f.count[c]})
       put(v) << ',';
     out << f.flags[c] << '\n';
+  }
+  io::writeTextAtomically(path, out.str());
+}
+
+void writeShearBandsCsv(const std::string& path, const Fields& f) {
+  std::ostringstream out;
+  out.precision(10);
+  out << "z,Rc,RcError,W,WError,A,AError,B,BError,rmsResidual,points,status\n";
+  for (const ShearBandFit& b : f.shearBands) {
+    for (double v : {b.z, b.centre, b.errorCentre, b.width, b.errorWidth, b.A, b.errorA, b.B, b.errorB, b.rmsResidual})
+      putNumber(out, v) << ',';
+    out << b.points << ',' << static_cast<int>(b.status) << '\n';
   }
   io::writeTextAtomically(path, out.str());
 }

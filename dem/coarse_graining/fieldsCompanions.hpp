@@ -13,4 +13,8 @@ void writeFieldsXdmf(const std::string& path, const std::string& h5Name, const F
 // Header r,z,phi,gammadot,tau,p,eta,I,mu,count,flags; non-finite values as "nan"/"inf".
 void writeCellsCsv(const std::string& path, const Fields& fields);
 
+// The shear-band fits (Eq. 21), one row per height:
+// z,Rc,RcError,W,WError,A,AError,B,BError,rmsResidual,points,status.
+void writeShearBandsCsv(const std::string& path, const Fields& fields);
+
 }  // namespace wetgran::dem::cg

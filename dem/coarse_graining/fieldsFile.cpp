@@ -289,10 +289,15 @@ std::string csvPathFor(const std::string& h5Path) {
   return (std::filesystem::path(h5Path).parent_path() / "cells.csv").string();
 }
 
+std::string shearBandsCsvPathFor(const std::string& h5Path) {
+  return (std::filesystem::path(h5Path).parent_path() / "shearBands.csv").string();
+}
+
 void writeFields(const std::string& h5Path, const Fields& fields, const RunConfig& config) {
   io::writeAtomically(h5Path, [&](const std::string& tmp) { writeHdf5(tmp, h5Path, fields, config); });
   writeFieldsXdmf(xdmfPathFor(h5Path), std::filesystem::path(h5Path).filename().string(), fields);
   writeCellsCsv(csvPathFor(h5Path), fields);
+  writeShearBandsCsv(shearBandsCsvPathFor(h5Path), fields);
 }
 
 Fields readFields(const std::string& path) {

@@ -12,7 +12,8 @@
 
 namespace wetgran::dem::cg {
 
-// Writes h5Path, h5Path with extension .xdmf, and cells.csv in h5Path's folder.
+// Writes h5Path, h5Path with extension .xdmf, and cells.csv and shearBands.csv in
+// h5Path's folder.
 // Throws std::runtime_error naming the file that could not be written.
 void writeFields(const std::string& h5Path, const Fields& fields, const RunConfig& config);
 
@@ -26,5 +27,6 @@ std::string readFieldsConfigText(const std::string& h5Path);
 // Paths of the companions writeFields puts beside h5Path.
 std::string xdmfPathFor(const std::string& h5Path);
 std::string csvPathFor(const std::string& h5Path);
+std::string shearBandsCsvPathFor(const std::string& h5Path);
 
 }  // namespace wetgran::dem::cg

@@ -84,6 +84,13 @@ TEST_F(FieldsFile, CompanionsFollowTheContract) {
     ++rows;
   }
   EXPECT_EQ(rows, f.grid.size());
+  std::ifstream bands(shearBandsCsvPathFor(path));
+  ASSERT_TRUE(bands);
+  std::getline(bands, line);
+  EXPECT_EQ(line, "z,Rc,RcError,W,WError,A,AError,B,BError,rmsResidual,points,status");
+  rows = 0;
+  while (std::getline(bands, line)) ++rows;
+  EXPECT_EQ(rows, f.grid.verticalCount());
   std::ifstream xdmf(xdmfPathFor(path));
   ASSERT_TRUE(xdmf);
   std::stringstream text;
