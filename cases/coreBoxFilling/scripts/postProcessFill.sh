@@ -99,7 +99,7 @@ set datafile separator ","
 set output "$out/fillFraction.png"
 set title "Core box filling, flow rule $rule"
 set xlabel "time [s]"; set ylabel "fill fraction of the box"; set y2label "sand lost through vents / inflow"
-set ytics nomirror; set y2tics; set yrange [0:1.05]; set y2range [0:*]; set key left top; set grid
+set ytics nomirror; set y2tics; set yrange [0:1.05]; set y2range [0:*]; set key right bottom; set grid
 plot "$out/fillFraction.csv" every ::1 using 1:3 with lines lw 2 title "fill fraction", \
      "" every ::1 using 1:(\$4 > 0 ? \$5/\$4 : 0) axes x1y2 with lines lw 1 dt 2 title "vent losses (right axis)", \
      $fillThreshold with lines lt 0 title "threshold $fillThreshold"
