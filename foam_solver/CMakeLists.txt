@@ -37,9 +37,10 @@ foreach(_hdr OpenFOAM/lnInclude/IOdictionary.H finiteVolume/lnInclude/fvCFD.H
   endif()
 endforeach()
 
-# Debian puts the libraries straight into /usr/lib; a source build of v1912 into platforms/*/lib.
+# Debian puts the libraries straight into /usr/lib (libPstream.so there is the MPI one the solvers
+# use; executables such as the tests must link it).
 set(WETGRAN_FOAM_LIBRARIES "")
-foreach(_lib OpenFOAM finiteVolume meshTools incompressibleTransportModels)
+foreach(_lib OpenFOAM Pstream finiteVolume meshTools incompressibleTransportModels)
   find_library(WETGRAN_FOAM_LIB_${_lib} NAMES ${_lib}
                PATHS /usr/lib /usr/lib/openfoam /usr/lib/x86_64-linux-gnu
                NO_DEFAULT_PATH)
@@ -81,7 +82,8 @@ add_library(wetgranViscosityModels SHARED
     viscosityModels/granularRegularisation/granularRegularisation.C
     viscosityModels/granularViscosityModel/granularViscosityModel.C
     viscosityModels/muI/muI.C
-    viscosityModels/granularPowerLaw/granularPowerLaw.C)
+    viscosityModels/granularPowerLaw/granularPowerLaw.C
+    viscosityModels/granularTable/granularTable.C)
 target_include_directories(wetgranViscosityModels PUBLIC
     viscosityModels/granularRegularisation viscosityModels/granularViscosityModel
     viscosityModels/muI

@@ -1,0 +1,29 @@
+#!/bin/bash
+# Test: cases/couetteViscometer (wet geometry, muI, coarse 16 x 16 mesh) gives the
+# same torque on 2 MPI ranks (decomposePar simple, mpirun -np 2) as serially,
+# within 1e-6 relative, both runs converged to a torque change below 1e-7.
+#   couetteParallel.sh CASE_DIR WORK_DIR
+# Exit 77 (ctest SKIP_RETURN_CODE) where OpenFOAM, mpirun or the wetgran library is missing.
+set -u
+src=$1; work=$2
+skip() { echo "SKIPPED: $*"; exit 77; }
+fail() { echo "FAILED: $*"; exit 1; }
+command -v simpleFoam > /dev/null && command -v decomposePar > /dev/null \
+    || skip "OpenFOAM (simpleFoam, decomposePar) not installed: apt-get install openfoam"
+command -v mpirun > /dev/null || skip "mpirun not installed: apt-get install openmpi-bin"
+[ -f "${WETGRAN_LIBDIR:-}/libwetgranViscosityModels.so" ] \
+    || skip "libwetgranViscosityModels.so not built (configure with -DWETGRAN_OPENFOAM=ON)"
+
+rm -rf "$work" && mkdir -p "$work" && cp -r "$src" "$work/case" || fail "cannot copy the case to $work"
+cd "$work/case" && ./Allclean
+
+settings="model=muI nr=16 nz=16 iterations=1500 tolerance=1e-7"
+./Allrun $settings np=1 > log.Allrun.serial 2>&1 || { cat log.Allrun.serial; fail "serial run failed"; }
+serial=$(tail -n 1 flowPoint.csv | cut -d, -f3)
+./Allrun $settings np=2 > log.Allrun.parallel 2>&1 || { cat log.Allrun.parallel; fail "parallel run failed"; }
+parallel=$(tail -n 1 flowPoint.csv | cut -d, -f3)
+awk -v s="$serial" -v p="$parallel" 'BEGIN {
+    d = (p - s)/s; if (d < 0) d = -d
+    printf "torque serial %.10g N m, 2 ranks %.10g N m, relative difference %.2e\n", s, p, d
+    exit (d <= 1e-6 ? 0 : 1) }' || fail "parallel torque differs from the serial one by more than 1e-6"
+echo "PASSED"
