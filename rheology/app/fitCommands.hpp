@@ -1,0 +1,59 @@
+#pragma once
+// The subcommands of wetgran-fit (docs/rheology.md): each reads its inputs, selects
+// points, fits, and writes flowRule / muTable, the JSON copy and the report into the
+// output folder. Options are filled by the CLI11 parser in wetgranFit.cpp.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rheology/muTable.hpp"
+#include "rheology/pointSelection.hpp"
+
+namespace wetgran::rheology::app {
+
+struct CommonOptions {
+  std::vector<std::filesystem::path> inputs;
+  std::filesystem::path output = ".";
+  std::string commandLine;
+  CellSelection cells;
+  // Rheometer data: grain diameter and bulk density for I_g (Eq. 3; paper: F35,
+  // d_P = 0.18 mm, rho = 1400 kg/m^3), grouping and window of the shear rates.
+  std::optional<double> particleDiameter, density;
+  double pressureTolerance = 0.05;
+  double gammadotMin = 0.0, gammadotMax = 1e300;
+};
+
+struct MuIOptions {
+  std::optional<double> fixedCohesion;
+  std::string residual = "mu";  // "mu" or "tau"
+};
+struct FrictionOptions {
+  std::optional<double> fixedCohesion;
+};
+struct PowerLawOptions {
+  double reference = 1.0;  // gammaDotRef [1/s]
+};
+struct PiecewiseOptions {
+  std::size_t breaks = 2;
+  std::size_t minPointsPerSegment = 4;
+  std::string variable;  // "" = gammadot for rheometer data, I for cells
+};
+struct SynthesizeOptions {
+  std::vector<std::string> curves;  // "K,alpha,pe"
+  std::filesystem::path output;
+  std::size_t points = 30;
+  double noise = 0.05;
+  unsigned long seed = 1;
+  double gammadotMin = 0.4, gammadotMax = 200.0;
+  std::string comment;
+};
+
+void runMuI(const CommonOptions& common, const MuIOptions& options);
+void runFriction(const CommonOptions& common, const FrictionOptions& options);
+void runPowerLaw(const CommonOptions& common, const PowerLawOptions& options);
+void runPiecewise(const CommonOptions& common, const PiecewiseOptions& options);
+void runTable(const CommonOptions& common, const MuTableOptions& options);
+void runSynthesize(const SynthesizeOptions& options);
+
+}  // namespace wetgran::rheology::app

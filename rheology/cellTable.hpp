@@ -1,0 +1,63 @@
+#pragma once
+// The per-cell table of the coarse-graining stage (docs/file-formats.md,
+// "Coarse-grained fields"): one row per torus-shaped averaging volume, with the
+// local fields of the paper's Eq. 13-20. Read from fields.h5 (/cells, /metadata)
+// or from cells.csv; several runs are concatenated, each row remembering its run.
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace wetgran::rheology {
+
+// Flag bits set by the coarse-graining stage (docs/file-formats.md).
+enum CellFlag : std::uint32_t {
+  kTooFewParticles = 1u,
+  kStrainRateBelowThreshold = 2u,
+  kWallLayer = 4u,
+  kNotFinite = 8u,
+};
+
+struct CellTable {
+  std::vector<double> r, z;      // cell centre [m]
+  std::vector<double> phi;       // solid fraction [-], Eq. 13
+  std::vector<double> gammadot;  // strain rate [1/s], Eq. 16
+  std::vector<double> tau;       // |tau| [Pa], Eq. 17
+  std::vector<double> p;         // pressure [Pa], Eq. 18
+  std::vector<double> eta;       // |tau|/gammadot [Pa s], Eq. 19
+  std::vector<double> I;         // inertial number [-], Eq. 20
+  std::vector<double> mu;        // |tau|/p [-]
+  std::vector<double> count;     // particles seen, time-averaged
+  std::vector<std::uint32_t> flags;
+  std::vector<std::size_t> run;  // index into `runs`
+
+  struct Run {
+    std::filesystem::path file;
+    std::optional<double> particleDiameter;  // [m], /metadata attribute
+    std::optional<double> particleDensity;   // [kg/m^3], /metadata attribute
+    std::string version;
+  };
+  std::vector<Run> runs;
+
+  std::size_t size() const { return tau.size(); }
+  // Appends all rows of `other` (its runs get new indices).
+  void append(const CellTable& other);
+  // The grain diameter and density shared by all runs; throws naming the files
+  // if they differ or none carries the attribute.
+  double particleDiameter() const;
+  double particleDensity() const;
+};
+
+// The column names of the table, in the order of cells.csv's header.
+const std::vector<std::string>& cellTableColumns();
+
+// Reads one file: HDF5 (by its signature, whatever the extension) or cells.csv.
+CellTable readCellTable(const std::filesystem::path& file);
+CellTable readCellTableHdf5(const std::filesystem::path& file);
+CellTable readCellTableCsv(const std::filesystem::path& file);
+
+// True if the file starts with the HDF5 signature.
+bool isHdf5File(const std::filesystem::path& file);
+
+}  // namespace wetgran::rheology

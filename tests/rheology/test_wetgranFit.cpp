@@ -1,0 +1,136 @@
+// The wetgran-fit command end to end: inputs -> flowRule, JSON, report; and errors
+// that name the file.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "foamDictionaryParser.hpp"
+#include "hdf5Fixture.hpp"
+#include "rheology/flowRuleJson.hpp"
+#include "syntheticData.hpp"
+#include "tempFolder.hpp"
+
+using namespace wetgran::rheology;
+using fixtures::TempFolder;
+
+namespace {
+struct CommandRun {
+  int status = 0;
+  std::string output;
+};
+CommandRun wetgranFit(const std::string& args, const std::filesystem::path& log) {
+  const std::string cmd = std::string(WETGRAN_FIT_EXE) + " " + args + " > " + log.string() + " 2>&1";
+  CommandRun r;
+  const int raw = std::system(cmd.c_str());
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  std::ifstream in(log);
+  std::stringstream s;
+  s << in.rdbuf();
+  r.output = s.str();
+  return r;
+}
+std::string slurp(const std::filesystem::path& f) {
+  std::ifstream in(f);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+std::string sourceDir() {
+  const char* dir = std::getenv("WETGRAN_SOURCE_DIR");
+  return dir ? dir : ".";
+}
+}  // namespace
+
+TEST(WetgranFit, MuIFromFieldsFile) {
+  TempFolder dir;
+  CellTable t = fixtures::muICells({}, 800, 0.01, 71);
+  t.flags[0] = kWallLayer;
+  t.tau[0] = 1e6;  // a wall cell far off the law: must not spoil the fit
+  fixtures::writeCellTableHdf5(dir.path() / "fields.h5", t);
+  const auto out = dir.path() / "out";
+  const CommandRun r = wetgranFit("muI " + (dir.path() / "fields.h5").string() + " --min-strain-rate-fraction 0 -o " + out.string(), dir.path() / "log");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("excluded 1: flags"), std::string::npos) << r.output;
+  const auto root = fixtures::parseFoamDictionary(slurp(out / "flowRule"));
+  const auto& m = *root->dicts.at("muICoeffs");
+  EXPECT_NEAR(std::stod(m.entries.at("muS")[0]), 0.38, 0.02 * 0.38);
+  EXPECT_NEAR(std::stod(m.entries.at("dP").back()), 2e-3, 1e-12);
+  EXPECT_NEAR(std::stod(m.entries.at("rhoP").back()), 2000.0, 1e-9);
+  const auto j = nlohmann::json::parse(slurp(out / "flowRule.json"));
+  EXPECT_EQ(j["fits"][0]["law"], "muI");
+  EXPECT_EQ(j["fits"][0]["points"], 799);
+  for (const char* f : {"report.md", "mu_I.svg", "tau_p.svg", "eta_I.svg"}) {
+    EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
+  }
+  EXPECT_NE(slurp(out / "mu_I.svg").find("<svg"), std::string::npos);
+}
+
+TEST(WetgranFit, FrictionAndTable) {
+  TempFolder dir;
+  fixtures::MuILaw law;
+  law.mu2 = law.muS;  // constant friction 0.38, c = 5 Pa
+  fixtures::writeCellTableHdf5(dir.path() / "f.h5", fixtures::muICells(law, 400, 0.01, 72));
+  CommandRun r = wetgranFit("friction " + (dir.path() / "f.h5").string() + " -o " + (dir.path() / "fr").string(), dir.path() / "log");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto root = fixtures::parseFoamDictionary(slurp(dir.path() / "fr" / "flowRule"));
+  const auto& m = *root->dicts.at("muICoeffs");
+  EXPECT_EQ(m.entries.at("muS"), m.entries.at("mu2"));
+  EXPECT_NEAR(std::stod(m.entries.at("muS")[0]), 0.38, 0.02 * 0.38);
+  r = wetgranFit("table " + (dir.path() / "f.h5").string() + " --I-bins 6 --p-bins 2 -o " + (dir.path() / "tb").string(),
+                 dir.path() / "log");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto table = fixtures::parseFoamDictionary(slurp(dir.path() / "tb" / "muTable"));
+  EXPECT_EQ(fixtures::foamList(table->entries.at("I")).size(), 6u);
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "tb" / "muTable.json"));
+}
+
+TEST(WetgranFit, PowerLawPerPressureLevelFromShippedExample) {
+  TempFolder dir;
+  const std::string csv = sourceDir() + "/cases/rheometer/F35_sodium_silicate_2pct.csv";
+  const CommandRun r = wetgranFit("powerlaw " + csv + " -o " + dir.path().string(), dir.path() / "log");
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const char* f : {"flowRule_pe4000Pa", "flowRule_pe8000Pa", "eta_gammadot.svg", "eta_I.svg", "report.md"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir.path() / f)) << f;
+  }
+  const auto root = fixtures::parseFoamDictionary(slurp(dir.path() / "flowRule_pe8000Pa"));
+  const auto& g = *root->dicts.at("granularPowerLawCoeffs");
+  EXPECT_NEAR(std::stod(g.entries.at("K").back()), 2603.0, 0.03 * 2603.0);
+  EXPECT_NEAR(std::stod(g.entries.at("alpha")[0]), 1.10, 0.03 * 1.10);
+}
+
+TEST(WetgranFit, PiecewiseOnRheometerData) {
+  TempFolder dir;
+  const std::string csv = sourceDir() + "/cases/rheometer/F35_resin_1pct.csv";
+  const CommandRun r = wetgranFit("piecewise " + csv + " --breaks 1 -o " + dir.path().string(), dir.path() / "log");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto j = nlohmann::json::parse(slurp(dir.path() / "flowRule.json"));
+  EXPECT_EQ(j["fits"].size(), 2u);
+  EXPECT_EQ(j["fits"][0]["law"], "piecewisePowerLaw");
+}
+
+TEST(WetgranFit, ErrorsNameTheFile) {
+  TempFolder dir;
+  const auto junk = dir.write("junk.dat", "this is not a table\n1 2 3\n");
+  CommandRun r = wetgranFit("muI " + junk.string() + " -o " + (dir.path() / "o").string(), dir.path() / "log");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("junk.dat"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("unknown column"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "o" / "flowRule"));
+
+  const std::string csv = sourceDir() + "/cases/rheometer/F35_resin_1pct.csv";
+  r = wetgranFit("muI " + csv, dir.path() / "log");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("use 'powerlaw'"), std::string::npos) << r.output;
+
+  r = wetgranFit("powerlaw " + (dir.path() / "missing.csv").string(), dir.path() / "log");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("missing.csv' does not exist"), std::string::npos) << r.output;
+
+  // Cells without /metadata and no --particle-diameter: muI says what is missing.
+  fixtures::writeCellTableHdf5(dir.path() / "nometa.h5", fixtures::muICells({}, 100, 0.01, 73), {"", "", false});
+  r = wetgranFit("muI " + (dir.path() / "nometa.h5").string() + " -o " + (dir.path() / "o2").string(), dir.path() / "log");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("--particle-diameter"), std::string::npos) << r.output;
+}
