@@ -403,6 +403,7 @@ double DemSystem::timeStep() const { return impl_->dt; }
 double DemSystem::time() const { return impl_->time; }
 void DemSystem::setTime(double t) { impl_->time = t; }
 std::int64_t DemSystem::stepCount() const { return impl_->steps; }
+void DemSystem::setStepCount(std::int64_t steps) { impl_->steps = steps; }
 int DemSystem::threads() const { return impl_->nThreads; }
 
 double DemSystem::kineticEnergy() const {

@@ -73,6 +73,7 @@ class DemSystem {
   double time() const;          // simulated time since construction (or as restored)
   void setTime(double t);
   std::int64_t stepCount() const;
+  void setStepCount(std::int64_t steps);
   int threads() const;
 
   // Diagnostics.
