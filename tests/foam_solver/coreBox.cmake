@@ -1,0 +1,37 @@
+# cases/coreBoxFilling tests (owner: the core-box helper), included at the end of
+# tests/foam_solver/CMakeLists.txt. See docs/core-box-filling.md.
+# Shell-script tests of the interFoam case (tests/foam_solver/coreBox*.sh): they need
+# OpenFOAM's tools at run time only, so they are always registered and report
+# SKIPPED (exit 77) where interFoam/mpirun are missing; the flow rules of the
+# wetgran library also skip where the library was not built (WETGRAN_FOAM_FOUND).
+set(_corebox_case ${CMAKE_SOURCE_DIR}/cases/coreBoxFilling)
+set(_corebox_env "WETGRAN_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+if(WETGRAN_FOAM_FOUND AND TARGET wetgranViscosityModels)
+  list(APPEND _corebox_env "WETGRAN_FOAM_LIB=$<TARGET_FILE:wetgranViscosityModels>")
+endif()
+# name suffix -> flow rule in cases/coreBoxFilling/constant/flowRules/
+set(_corebox_rules
+    newtonian=newtonian
+    openfoamPowerLaw=openfoamPowerLaw-F35-resin1-4kPa
+    granularPowerLaw=powerLaw-F35-resin1-4kPa
+    muI=muI-cohesion)
+foreach(_pair IN LISTS _corebox_rules)
+  string(REPLACE "=" ";" _pair "${_pair}")
+  list(GET _pair 0 _name)
+  list(GET _pair 1 _rule)
+  add_test(NAME coreBoxFilling.reduced.${_name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/coreBoxReduced.sh ${_corebox_case}
+                   ${CMAKE_CURRENT_BINARY_DIR}/coreBox/reduced.${_name} ${_rule})
+  set_tests_properties(coreBoxFilling.reduced.${_name} PROPERTIES
+      SKIP_RETURN_CODE 77 TIMEOUT 300 ENVIRONMENT "${_corebox_env}" LABELS "foam;case")
+endforeach()
+foreach(_pair IN ITEMS openfoamPowerLaw=openfoamPowerLaw-F35-resin1-4kPa muI=muI-cohesion)
+  string(REPLACE "=" ";" _pair "${_pair}")
+  list(GET _pair 0 _name)
+  list(GET _pair 1 _rule)
+  add_test(NAME coreBoxFilling.parallel.${_name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/coreBoxParallel.sh ${_corebox_case}
+                   ${CMAKE_CURRENT_BINARY_DIR}/coreBox/parallel.${_name} ${_rule})
+  set_tests_properties(coreBoxFilling.parallel.${_name} PROPERTIES
+      SKIP_RETURN_CODE 77 TIMEOUT 600 ENVIRONMENT "${_corebox_env}" LABELS "foam;case" RUN_SERIAL TRUE)
+endforeach()
