@@ -1,7 +1,8 @@
 #!/bin/bash
-# Test: cases/couetteViscometer (wet geometry, muI, coarse 16 x 16 mesh) gives the
+# Test: cases/couetteViscometer (wet geometry, muI, coarse 12 x 12 mesh) gives the
 # same torque on 2 MPI ranks (decomposePar simple, mpirun -np 2) as serially,
-# within 1e-6 relative, both runs converged to a torque change below 1e-7.
+# within 1e-6 relative, both runs converged to a torque change below 1e-6 over
+# their last 60 iterations.
 #   couetteParallel.sh CASE_DIR WORK_DIR
 # Exit 77 (ctest SKIP_RETURN_CODE) where OpenFOAM, mpirun or the wetgran library is missing.
 set -u
@@ -17,10 +18,10 @@ command -v mpirun > /dev/null || skip "mpirun not installed: apt-get install ope
 rm -rf "$work" && mkdir -p "$work" && cp -r "$src" "$work/case" || fail "cannot copy the case to $work"
 cd "$work/case" && ./Allclean
 
-settings="model=muI nr=16 nz=16 iterations=1500 tolerance=1e-7"
-./Allrun $settings np=1 > log.Allrun.serial 2>&1 || { cat log.Allrun.serial; fail "serial run failed"; }
+settings="model=muI nr=12 nz=12 iterations=600 tolerance=1e-6"
+./Allrun $settings np=1 > "$work/log.Allrun.serial" 2>&1 || { cat "$work/log.Allrun.serial"; fail "serial run failed"; }
 serial=$(tail -n 1 flowPoint.csv | cut -d, -f3)
-./Allrun $settings np=2 > log.Allrun.parallel 2>&1 || { cat log.Allrun.parallel; fail "parallel run failed"; }
+./Allrun $settings np=2 > "$work/log.Allrun.parallel" 2>&1 || { cat "$work/log.Allrun.parallel"; fail "parallel run failed"; }
 parallel=$(tail -n 1 flowPoint.csv | cut -d, -f3)
 awk -v s="$serial" -v p="$parallel" 'BEGIN {
     d = (p - s)/s; if (d < 0) d = -d

@@ -38,8 +38,8 @@ for run in "newtonian.rule 50 0 1" "newtonian.rule 50 0 40" "thinning.rule 200 0
     set -- $run
     rule=$1; K=$2; alpha=$3; rate=$4
     ./Allrun ends=symmetry model=granularPowerLaw flowRule="$rule" gammaDotG="$rate" \
-        nr=24 radialGrading=2 iterations=400 tolerance=1e-6 > "log.Allrun.$rule.$rate" 2>&1 \
-        || { cat "log.Allrun.$rule.$rate"; fail "Allrun ($rule, gammaDot_g = $rate) failed"; }
+        nr=24 radialGrading=2 iterations=400 tolerance=1e-6 > "$work/log.Allrun.$rule.$rate" 2>&1 \
+        || { cat "$work/log.Allrun.$rule.$rate"; fail "Allrun ($rule, gammaDot_g = $rate) failed"; }
     . ./parameters
     line=$(tail -n 1 flowPoint.csv)
     awk -F, -v K="$K" -v alpha="$alpha" -v ri="$ri" -v b=0.010 -v h="$h" -v rule="$rule" '
