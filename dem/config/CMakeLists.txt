@@ -1,1 +1,6 @@
-# dem/config: adds its sources to wetgran_dem (see dem/CMakeLists.txt).
+# dem/config: the TOML reader and writer of RunConfig (parameters.hpp), validated
+# against one list of keys (configKeys).
+target_sources(wetgran_dem PRIVATE
+  configKeys.cpp
+  configReader.cpp
+  configWriter.cpp)

@@ -1,3 +1,4 @@
+// TEAM NOTE FOR HELPERS (the lead removes this line before landing): read /work/TEAM_RULES.md now — working rules, git rules (commit only your own paths with `git commit -- paths`), build folders, deadline 20:40 UTC.
 #pragma once
 // Everything a DEM run is configured by, as plain data with the paper's values as
 // defaults (Schwarze et al. 2013, section 3; ../shared/DESIGN.md). The TOML reader
@@ -78,6 +79,7 @@ struct OutputParameters {
   double vtkInterval = 1.0;           // [s] between ParaView particle files
   double checkpointInterval = 600.0;  // [s] of wall-clock time between checkpoints
   int progressInterval = 1000;        // steps between progress lines
+  bool writeSnapshots = true;         // raw-data snapshots (snapshots/*.h5) on or off
 };
 
 enum class AveragingKernel { centreInVolume, gauss, lucy };

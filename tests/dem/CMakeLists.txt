@@ -2,6 +2,9 @@
 
 # dem/io and dem/config (owner: io helper)
 wetgran_add_test(test_io_snapshot SOURCES test_io_snapshot.cpp LIBS wetgran_dem)
+wetgran_add_test(test_config SOURCES test_config.cpp LIBS wetgran_dem)
+wetgran_add_test(test_checkpoint SOURCES test_checkpoint.cpp LIBS wetgran_dem)
+wetgran_add_test(test_io_files SOURCES test_io_files.cpp LIBS wetgran_dem)
 
 # physics of the engine (owner: engine helper)
 wetgran_add_test(test_collision SOURCES test_collision.cpp LIBS wetgran_dem)

@@ -2,6 +2,8 @@
 // truncated or foreign file is an error that names the file.
 #include <gtest/gtest.h>
 
+#include "tests/dem/test_io_folder.hpp"
+
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -10,16 +12,10 @@
 
 namespace fs = std::filesystem;
 using namespace wetgran::dem;
+using wetgran::dem::testing::freshFolder;
 
 namespace {
 
-fs::path freshFolder(const std::string& name) {
-  const fs::path folder = fs::temp_directory_path() / ("wetgran_test_io_" + name + "_" +
-                                                      std::to_string(::getpid()));
-  fs::remove_all(folder);
-  fs::create_directories(folder);
-  return folder;
-}
 
 Snapshot randomSnapshot(std::size_t n, std::size_t m) {
   std::mt19937_64 rng(7);

@@ -1,0 +1,156 @@
+#include "dem/io/checkpointFile.hpp"
+
+#include <stdexcept>
+
+#include "dem/core/version.hpp"
+#include "dem/io/atomicWrite.hpp"
+#include "dem/io/hdf5File.hpp"
+
+namespace wetgran::dem::io {
+
+namespace {
+
+template <class T, class Get>
+std::vector<T> column(const std::vector<PairHistory>& histories, Get get) {
+  std::vector<T> out;
+  out.reserve(histories.size());
+  for (const PairHistory& h : histories) out.push_back(get(h));
+  return out;
+}
+
+template <class T>
+std::vector<T> readColumn(const Hdf5File& file, const std::string& name, std::size_t rows,
+                          std::vector<T> (Hdf5File::*read)(const std::string&) const) {
+  std::vector<T> values = (file.*read)(name);
+  if (values.size() != rows) {
+    throw std::runtime_error(file.path() + ": dataset '" + name + "' has " +
+                             std::to_string(values.size()) + " rows, expected " +
+                             std::to_string(rows) + " (corrupt checkpoint)");
+  }
+  return values;
+}
+
+}  // namespace
+
+void writeCheckpoint(const std::string& path, const SimulationState& state, const RunConfig& config) {
+  const Particles& p = state.particles;
+  writeAtomically(path, [&](const std::string& temporary) {
+    Hdf5File file(temporary, Hdf5File::Mode::create);
+    file.setAttribute("/", "format", std::string(checkpointFormat));
+    file.setAttribute("/", "formatVersion", std::int64_t{checkpointFormatVersion});
+
+    file.createGroup("/metadata");
+    file.setAttribute("/metadata", "version", versionString());
+    file.setAttribute("/metadata", "name", config.name);
+    file.writeText("/metadata/config", config.sourceText);
+
+    file.createGroup("/state");
+    file.setAttribute("/state", "phase", static_cast<std::int64_t>(state.phase));
+    file.setAttribute("/state", "step", state.step);
+    file.setAttribute("/state", "time", state.time);
+    file.setAttribute("/state", "phaseStartTime", state.phaseStartTime);
+    file.setAttribute("/state", "wallAngle", state.wallAngle);
+    file.setAttribute("/state", "stepsSinceResort", state.stepsSinceResort);
+    // Positions at the last neighbour-list rebuild (slot order): with them the resumed
+    // run rebuilds the same list and keeps the order of the force sums.
+    file.write("/state/neighbourReference", state.neighbourReference);
+
+    file.createGroup("/particles");
+    file.write("/particles/id", p.id);
+    std::vector<std::uint8_t> mobility;
+    mobility.reserve(p.size());
+    for (Mobility m : p.mobility) mobility.push_back(static_cast<std::uint8_t>(m));
+    file.write("/particles/mobility", mobility);
+    file.write("/particles/radius", p.radius);
+    file.write("/particles/mass", p.mass);
+    file.write("/particles/inertia", p.inertia);
+    file.write("/particles/position", p.position);
+    file.write("/particles/velocity", p.velocity);
+    file.write("/particles/angularVelocity", p.angularVelocity);
+    file.write("/particles/force", p.force);
+    file.write("/particles/torque", p.torque);
+
+    const auto& h = state.histories;
+    file.createGroup("/histories");
+    file.write("/histories/idLow", column<std::uint64_t>(h, [](const PairHistory& x) { return x.idLow; }));
+    file.write("/histories/idHigh", column<std::uint64_t>(h, [](const PairHistory& x) { return x.idHigh; }));
+    file.write("/histories/tangentialSpring",
+               column<Vec3>(h, [](const PairHistory& x) { return x.tangentialSpring; }));
+    file.write("/histories/rollingSpring",
+               column<Vec3>(h, [](const PairHistory& x) { return x.rollingSpring; }));
+    file.write("/histories/torsionSpring",
+               column<Vec3>(h, [](const PairHistory& x) { return x.torsionSpring; }));
+    file.write("/histories/bridgeIntact", column<std::uint8_t>(h, [](const PairHistory& x) {
+                 return static_cast<std::uint8_t>(x.bridgeIntact ? 1 : 0);
+               }));
+    file.close();
+  });
+}
+
+Checkpoint readCheckpoint(const std::string& path) {
+  const Hdf5File file(path, Hdf5File::Mode::read);
+  std::string format;
+  try {
+    format = file.textAttribute("/", "format");
+  } catch (const std::runtime_error&) {
+  }
+  if (format != checkpointFormat) {
+    throw std::runtime_error(path + ": not a wetgran-dem checkpoint (root attribute 'format' is '" +
+                             format + "', expected '" + checkpointFormat + "')");
+  }
+  const std::int64_t formatVersion = file.integerAttribute("/", "formatVersion");
+  if (formatVersion != checkpointFormatVersion) {
+    throw std::runtime_error(path + ": checkpoint format version " + std::to_string(formatVersion) +
+                             ", this program reads version " +
+                             std::to_string(checkpointFormatVersion));
+  }
+  Checkpoint c;
+  c.version = file.textAttribute("/metadata", "version");
+  c.configText = file.readText("/metadata/config");
+
+  SimulationState& s = c.state;
+  const std::int64_t phase = file.integerAttribute("/state", "phase");
+  if (phase < 0 || phase > static_cast<std::int64_t>(Phase::done)) {
+    throw std::runtime_error(path + ": /state phase " + std::to_string(phase) + " is unknown");
+  }
+  s.phase = static_cast<Phase>(phase);
+  s.step = file.integerAttribute("/state", "step");
+  s.time = file.doubleAttribute("/state", "time");
+  s.phaseStartTime = file.doubleAttribute("/state", "phaseStartTime");
+  s.wallAngle = file.doubleAttribute("/state", "wallAngle");
+  s.stepsSinceResort = file.integerAttribute("/state", "stepsSinceResort");
+  s.neighbourReference = file.readVec3("/state/neighbourReference");
+
+  Particles& p = s.particles;
+  p.id = file.readUint64("/particles/id");
+  const std::size_t n = p.id.size();
+  for (std::uint8_t m : readColumn(file, "/particles/mobility", n, &Hdf5File::readUint8)) {
+    if (m > static_cast<std::uint8_t>(Mobility::rotatingWall)) {
+      throw std::runtime_error(path + ": /particles/mobility holds unknown value " + std::to_string(m));
+    }
+    p.mobility.push_back(static_cast<Mobility>(m));
+  }
+  p.radius = readColumn(file, "/particles/radius", n, &Hdf5File::readDoubles);
+  p.mass = readColumn(file, "/particles/mass", n, &Hdf5File::readDoubles);
+  p.inertia = readColumn(file, "/particles/inertia", n, &Hdf5File::readDoubles);
+  p.position = readColumn(file, "/particles/position", n, &Hdf5File::readVec3);
+  p.velocity = readColumn(file, "/particles/velocity", n, &Hdf5File::readVec3);
+  p.angularVelocity = readColumn(file, "/particles/angularVelocity", n, &Hdf5File::readVec3);
+  p.force = readColumn(file, "/particles/force", n, &Hdf5File::readVec3);
+  p.torque = readColumn(file, "/particles/torque", n, &Hdf5File::readVec3);
+
+  const auto idLow = file.readUint64("/histories/idLow");
+  const std::size_t m = idLow.size();
+  const auto idHigh = readColumn(file, "/histories/idHigh", m, &Hdf5File::readUint64);
+  const auto tangential = readColumn(file, "/histories/tangentialSpring", m, &Hdf5File::readVec3);
+  const auto rolling = readColumn(file, "/histories/rollingSpring", m, &Hdf5File::readVec3);
+  const auto torsion = readColumn(file, "/histories/torsionSpring", m, &Hdf5File::readVec3);
+  const auto bridge = readColumn(file, "/histories/bridgeIntact", m, &Hdf5File::readUint8);
+  s.histories.resize(m);
+  for (std::size_t k = 0; k < m; ++k) {
+    s.histories[k] = PairHistory{idLow[k], idHigh[k], tangential[k], rolling[k], torsion[k], bridge[k] != 0};
+  }
+  return c;
+}
+
+}  // namespace wetgran::dem::io

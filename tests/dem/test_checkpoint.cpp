@@ -1,0 +1,129 @@
+// Checkpoints (dem/io/checkpointFile): the whole SimulationState and the configuration
+// text survive a round trip bit for bit; a missing, truncated or foreign file is an
+// error naming the file.
+#include <gtest/gtest.h>
+
+#include "tests/dem/test_io_folder.hpp"
+
+#include <filesystem>
+#include <random>
+
+#include "dem/io/checkpointFile.hpp"
+#include "dem/io/snapshotFile.hpp"
+
+namespace fs = std::filesystem;
+using namespace wetgran::dem;
+using wetgran::dem::testing::freshFolder;
+
+namespace {
+
+
+SimulationState randomState(std::size_t n, std::size_t pairs) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  auto vec = [&] { return Vec3(u(rng), u(rng), u(rng)); };
+  SimulationState s;
+  Particles& p = s.particles;
+  for (std::size_t k = 0; k < n; ++k) {
+    p.id.push_back(5 * k + 1);
+    p.mobility.push_back(static_cast<Mobility>(k % 3));
+    p.radius.push_back(1e-3 + 1e-5 * u(rng));
+    p.mass.push_back(8e-6 + 1e-7 * u(rng));
+    p.inertia.push_back(3e-12 + 1e-13 * u(rng));
+    p.position.push_back(vec());
+    p.velocity.push_back(vec());
+    p.angularVelocity.push_back(vec());
+    p.force.push_back(vec());
+    p.torque.push_back(vec());
+    s.neighbourReference.push_back(vec());
+  }
+  s.stepsSinceResort = 417;
+  for (std::size_t k = 0; k < pairs; ++k) {
+    s.histories.push_back(PairHistory{k, k + 7, vec(), vec(), vec(), k % 2 == 0});
+  }
+  s.phase = Phase::shear;
+  s.step = 123456789012;
+  s.time = 1.0 / 3.0;
+  s.phaseStartTime = 0.1 + 0.2;
+  s.wallAngle = 0.0628318530717958;
+  return s;
+}
+
+template <class T>
+void expectSame(const std::vector<T>& a, const std::vector<T>& b, const char* what) {
+  ASSERT_EQ(a.size(), b.size()) << what;
+  for (std::size_t k = 0; k < a.size(); ++k) EXPECT_EQ(a[k], b[k]) << what << "[" << k << "]";
+}
+
+}  // namespace
+
+TEST(CheckpointFile, StateAndConfigRoundTripBitForBit) {
+  const fs::path folder = freshFolder("roundtrip");
+  const std::string path = (folder / "checkpoint.h5").string();
+  const SimulationState written = randomState(101, 257);
+  RunConfig config;
+  config.name = "checkpoint test";
+  config.sourceText = "name = \"checkpoint test\"\n# \xc3\xa9 unicode survives\n";
+  io::writeCheckpoint(path, written, config);
+  const io::Checkpoint read = io::readCheckpoint(path);
+  EXPECT_EQ(read.configText, config.sourceText);
+  EXPECT_FALSE(read.version.empty());
+  const SimulationState& s = read.state;
+  EXPECT_EQ(s.phase, written.phase);
+  EXPECT_EQ(s.step, written.step);
+  EXPECT_EQ(s.time, written.time);
+  EXPECT_EQ(s.phaseStartTime, written.phaseStartTime);
+  EXPECT_EQ(s.wallAngle, written.wallAngle);
+  EXPECT_EQ(s.stepsSinceResort, written.stepsSinceResort);
+  expectSame(s.neighbourReference, written.neighbourReference, "neighbourReference");
+  const Particles& a = s.particles;
+  const Particles& b = written.particles;
+  expectSame(a.id, b.id, "id");
+  expectSame(a.mobility, b.mobility, "mobility");
+  expectSame(a.radius, b.radius, "radius");
+  expectSame(a.mass, b.mass, "mass");
+  expectSame(a.inertia, b.inertia, "inertia");
+  expectSame(a.position, b.position, "position");
+  expectSame(a.velocity, b.velocity, "velocity");
+  expectSame(a.angularVelocity, b.angularVelocity, "angularVelocity");
+  expectSame(a.force, b.force, "force");
+  expectSame(a.torque, b.torque, "torque");
+  ASSERT_EQ(s.histories.size(), written.histories.size());
+  for (std::size_t k = 0; k < s.histories.size(); ++k) {
+    const PairHistory& x = s.histories[k];
+    const PairHistory& y = written.histories[k];
+    EXPECT_EQ(x.idLow, y.idLow);
+    EXPECT_EQ(x.idHigh, y.idHigh);
+    EXPECT_EQ(x.tangentialSpring, y.tangentialSpring);
+    EXPECT_EQ(x.rollingSpring, y.rollingSpring);
+    EXPECT_EQ(x.torsionSpring, y.torsionSpring);
+    EXPECT_EQ(x.bridgeIntact, y.bridgeIntact);
+  }
+  fs::remove_all(folder);
+}
+
+TEST(CheckpointFile, BadFilesAreNamed) {
+  const fs::path folder = freshFolder("bad");
+  const std::string good = (folder / "checkpoint.h5").string();
+  io::writeCheckpoint(good, randomState(50, 20), RunConfig{});
+  auto expectNamed = [](const std::string& path, const std::string& part) {
+    try {
+      io::readCheckpoint(path);
+      FAIL() << path << " accepted";
+    } catch (const std::runtime_error& error) {
+      EXPECT_NE(std::string(error.what()).find(path), std::string::npos) << error.what();
+      EXPECT_NE(std::string(error.what()).find(part), std::string::npos) << error.what();
+    }
+  };
+  expectNamed((folder / "none.h5").string(), "does not exist");
+  const std::string cut = (folder / "cut.h5").string();
+  fs::copy_file(good, cut);
+  fs::resize_file(cut, fs::file_size(good) / 2);
+  expectNamed(cut, "");
+  // A snapshot is an HDF5 file too, but not a checkpoint.
+  const std::string snapshot = (folder / "snapshot.h5").string();
+  Snapshot s;
+  writeSnapshot(snapshot, s, RunConfig{});
+  expectNamed(snapshot, "not a wetgran-dem checkpoint");
+  fs::remove_all(folder);
+}
