@@ -39,26 +39,33 @@ void checkSnapshot(const Snapshot& s) {
 // Deposits one contact half: particle at x, force f on it, branch vector l to the
 // contact point, capillary part fc. The moment -f (x) l is compressive-positive
 // (Luding 2008): a repulsive contact gives a positive pressure.
+// intoGrid: the half of a wall particle, whose centre lies on or behind the wall (the
+// engine glues wall particles with their centres on r_i, r_o and z = 0): it is given to
+// the cell next to the wall, so that every contact with the material counts whole.
 void depositHalf(const Vec3& x, const Vec3& f, const Vec3& fc, const Vec3& l, double pointWeight,
-                 const CylindricalGrid& grid, const Kernel& kernel, CellSums& sums,
+                 bool intoGrid, const CylindricalGrid& grid, const Kernel& kernel, CellSums& sums,
                  std::vector<CellWeight>& w) {
-  const Vec3 p = x;
-  const Mat3 q = cylindricalBasis(p);
+  const Mat3 q = cylindricalBasis(x);
   const Vec3 fl = q * f, fcl = q * fc, ll = q * l;
   const Mat3 moment = -(fl * ll.transpose());
   const Mat3 capMoment = -(fcl * ll.transpose());
-  kernel.weights(grid, radialCoordinate(p), p.z(), w);
+  double r = radialCoordinate(x), z = x.z();
+  if (intoGrid) {
+    r = std::clamp(r, grid.rMin(), std::nextafter(grid.rMax(), grid.rMin()));
+    z = std::clamp(z, grid.zMin(), std::nextafter(grid.zMax(), grid.zMin()));
+  }
+  kernel.weights(grid, r, z, w);
   for (const CellWeight& cw : w) {
     sums.contactMoment[cw.cell] += pointWeight * cw.weight * moment;
     sums.capillaryMoment[cw.cell] += pointWeight * cw.weight * capMoment;
   }
 }
 
-void depositContactHalf(const Vec3& centre, const Vec3& f, const Vec3& fc, const Vec3& l,
+void depositContactHalf(const Vec3& centre, const Vec3& f, const Vec3& fc, const Vec3& l, bool wall,
                         const CylindricalGrid& grid, const Kernel& kernel, CellSums& sums,
                         std::vector<CellWeight>& w) {
   if (kernel.kind() == AveragingKernel::centreInVolume) {
-    depositHalf(centre, f, fc, l, 1.0, grid, kernel, sums, w);
+    depositHalf(centre, f, fc, l, 1.0, wall, grid, kernel, sums, w);
     return;
   }
   // Line integral int_0^1 psi(x + s l) ds (Weinhart et al. 2012, Eq. 30), midpoint rule;
@@ -67,7 +74,7 @@ void depositContactHalf(const Vec3& centre, const Vec3& f, const Vec3& fc, const
   const double weight = 1.0 / static_cast<double>(n);
   for (std::size_t k = 0; k < n; ++k) {
     const double s = (static_cast<double>(k) + 0.5) * weight;
-    depositHalf(centre + s * l, f, fc, l, weight, grid, kernel, sums, w);
+    depositHalf(centre + s * l, f, fc, l, weight, wall, grid, kernel, sums, w);
   }
 }
 }  // namespace
@@ -131,8 +138,8 @@ void depositSnapshot(const Snapshot& s, const CylindricalGrid& grid, const Kerne
     const bool freeI = s.mobility[k.i] == Mobility::free;
     const bool freeJ = s.mobility[k.j] == Mobility::free;
     if (!freeI && !freeJ) continue;
-    depositContactHalf(s.position[k.i], k.force, k.capillaryForce, k.branchI, grid, kernel, sums, w);
-    depositContactHalf(s.position[k.j], -k.force, -k.capillaryForce, k.branchJ, grid, kernel, sums, w);
+    depositContactHalf(s.position[k.i], k.force, k.capillaryForce, k.branchI, !freeI, grid, kernel, sums, w);
+    depositContactHalf(s.position[k.j], -k.force, -k.capillaryForce, k.branchJ, !freeJ, grid, kernel, sums, w);
   }
 }
 

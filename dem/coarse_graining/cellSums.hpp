@@ -6,8 +6,9 @@
 // Particles: only free particles enter the mass, volume and momentum sums; the glued
 // wall particles move kinematically and are not part of the material. Contacts: every
 // contact that involves at least one free particle enters the contact stress, both
-// halves (the wall particle's too), so the wall's reaction on the material is in the
-// stress of the cells next to a wall; wall-wall pairs are left out.
+// halves (the wall particle's too, given to the cell next to the wall when the wall
+// particle's centre lies on or behind the wall), so the wall's reaction on the material
+// is in the stress of the cells next to a wall; wall-wall pairs are left out.
 #include <cstddef>
 #include <vector>
 

@@ -146,5 +146,34 @@ TEST(ContactStress, WallParticlesAddStressButNoMass) {
   EXPECT_NEAR(f.stress[c](0, 0), 1e-3 * 1e-3 / f.grid.cellVolume(c), 1e-9);
 }
 
+TEST(ContactStress, HalvesOfWallParticlesOnTheWallGoToTheCellNextToIt) {
+  // The engine glues wall particles with their centres on r_o (and r_i, z = 0): exactly on
+  // the grid's edge or, by round-off, just outside. Their halves must still count.
+  for (AveragingKernel kernel : {AveragingKernel::centreInVolume, AveragingKernel::gauss}) {
+    RunConfig config = test::smallConfig();
+    config.averaging.kernel = kernel;
+    config.averaging.kernelWidth = 1e-3;
+    const double ro = config.cell.outerRadius, phi = 0.7, F = 2e-3;
+    const Vec3 er(std::cos(phi), std::sin(phi), 0.0);
+    Snapshot s;
+    const auto i = addParticle(s, cylindricalPoint(ro - 2e-3, phi, z0), Vec3::Zero());
+    const auto w = addParticle(s, cylindricalPoint(ro, phi, z0), Vec3::Zero(), 0.5e-3, 1e-6, Mobility::rotatingWall);
+    const auto w2 = addParticle(s, cylindricalPoint(ro + 1e-6, phi + 0.1, z0), Vec3::Zero(), 0.5e-3, 1e-6,
+                                Mobility::rotatingWall);
+    const auto i2 = addParticle(s, cylindricalPoint(ro - 2e-3, phi + 0.1, z0), Vec3::Zero());
+    addContact(s, i, w, -F * er);  // the wall pushes the particle inwards
+    const Vec3 er2(std::cos(phi + 0.1), std::sin(phi + 0.1), 0.0);
+    addContact(s, i2, w2, -F * er2);
+    TimeAverage avg(config);
+    avg.add(s);
+    const Fields f = avg.evaluate();
+    double integral = 0.0;
+    for (std::size_t c = 0; c < f.grid.size(); ++c) integral += f.stress[c](0, 0) * f.volume[c];
+    // Each contact: F times the distance between the centres (2 mm and 2.001 mm).
+    const double expected = F * 2e-3 + F * 2.001e-3;
+    EXPECT_NEAR(integral, expected, 1e-12 * expected) << kernelName(kernel);
+  }
+}
+
 }  // namespace
 }  // namespace wetgran::dem::cg
