@@ -1,6 +1,7 @@
 #include "bench/benchReport.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <ostream>
 
@@ -19,9 +20,30 @@ std::string format(const char* fmt, double a) {
 
 double ThroughputRow::medianSeconds() const { return median(seconds); }
 
+double ThroughputRow::cpuShare() const {
+  std::vector<double> share;
+  for (std::size_t k = 0; k < seconds.size() && k < cpuSeconds.size(); ++k)
+    share.push_back(cpuSeconds[k] / (seconds[k] * threads));
+  return share.empty() ? -1.0 : median(share);
+}
+
+double ThroughputRow::particleStepsPerCpuSecond() const {
+  const double t = median(cpuSeconds);
+  return t > 0.0 ? double(particles) * double(steps) / t : 0.0;
+}
+
 double ThroughputRow::particleStepsPerSecond() const {
   const double t = medianSeconds();
   return t > 0.0 ? double(particles) * double(steps) / t : 0.0;
+}
+
+void timeRun(ThroughputRow& row, const std::function<void()>& work) {
+  const CpuClock cpu;
+  const auto t0 = std::chrono::steady_clock::now();
+  work();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  row.seconds.push_back(wall);
+  row.cpuSeconds.push_back(cpu.secondsSince());
 }
 
 const ThroughputRow* findRow(const std::vector<ThroughputRow>& rows, const std::string& system,
@@ -34,17 +56,19 @@ const ThroughputRow* findRow(const std::vector<ThroughputRow>& rows, const std::
 
 void printThroughputTable(std::ostream& out, const std::vector<ThroughputRow>& rows) {
   char line[256];
-  std::snprintf(line, sizeof line, "%-12s %-9s %7s %8s %6s %16s %10s  %s\n", "system", "code",
-                "threads", "N", "steps", "particle-steps/s", "ns/p-step", "runs [s]");
+  std::snprintf(line, sizeof line, "%-10s %-8s %7s %7s %6s %16s %9s %9s %13s  %s\n", "system",
+                "code", "threads", "N", "steps", "particle-steps/s", "ns/p-step", "cpu share",
+                "p-steps/CPU-s", "runs [s]");
   out << line;
   for (const ThroughputRow& r : rows) {
     if (r.seconds.empty()) continue;
     std::string runs;
     for (double s : r.seconds) runs += format("%.2f ", s);
     const double rate = r.particleStepsPerSecond();
-    std::snprintf(line, sizeof line, "%-12s %-9s %7d %8zu %6lld %16.3e %10.1f  %s\n",
+    std::snprintf(line, sizeof line, "%-10s %-8s %7d %7zu %6lld %16.3e %9.1f %9.2f %13.3e  %s\n",
                   r.system.c_str(), r.code.c_str(), r.threads, r.particles,
-                  static_cast<long long>(r.steps), rate, 1e9 / rate, runs.c_str());
+                  static_cast<long long>(r.steps), rate, 1e9 / rate, r.cpuShare(),
+                  r.particleStepsPerCpuSecond(), runs.c_str());
     out << line;
   }
 }
@@ -57,7 +81,13 @@ void printRatios(std::ostream& out, const std::vector<ThroughputRow>& rows,
     if (w && l)
       out << "  " << system << ": wetgran/LIGGGHTS at " << t << (t == 1 ? " thread" : " threads")
           << " (LIGGGHTS: " << t << " MPI process" << (t == 1 ? "" : "es") << "): "
-          << format("%.2f", w->particleStepsPerSecond() / l->particleStepsPerSecond()) << "x\n";
+          << format("%.2f", w->particleStepsPerSecond() / l->particleStepsPerSecond())
+          << "x by wall clock"
+          << (t == 1 && w->particleStepsPerCpuSecond() > 0 && l->particleStepsPerCpuSecond() > 0
+                  ? ", " + format("%.2f", w->particleStepsPerCpuSecond() /
+                                              l->particleStepsPerCpuSecond()) + "x by CPU time"
+                  : std::string())
+          << "\n";
   }
   if (threads.size() < 2) return;
   const int t0 = threads.front(), t1 = threads.back();

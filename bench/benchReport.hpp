@@ -3,6 +3,7 @@
 // median of runs made in this process, interleaved across codes and thread counts so
 // that a neighbour's load on the shared machine hits all of them alike.
 #include <cstdint>
+#include <functional>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -18,11 +19,21 @@ struct ThroughputRow {
   int threads = 1;     // OpenMP threads (wetgran) or MPI processes (LIGGGHTS)
   std::size_t particles = 0;  // all particles, glued ones included (as LIGGGHTS counts)
   std::int64_t steps = 0;     // timed steps per run
-  std::vector<double> seconds;  // one wall-clock time per repetition
+  std::vector<double> seconds;     // wall-clock time of each repetition
+  std::vector<double> cpuSeconds;  // CPU time of each repetition, all threads/processes
 
+  // Median over the repetitions of CPU time / (wall time x threads): well below 1 means
+  // the run was starved by other jobs on a shared machine.
+  double cpuShare() const;
+  // particles * steps / median CPU time: at 1 thread the best estimate of the speed on
+  // an idle core when the machine is shared (at 2 threads it also counts spin-waiting).
+  double particleStepsPerCpuSecond() const;
   double medianSeconds() const;
   double particleStepsPerSecond() const;  // particles * steps / median time
 };
+
+// Runs `work` once and appends its wall-clock and CPU time to `row`.
+void timeRun(ThroughputRow& row, const std::function<void()>& work);
 
 // Per-system figures besides throughput, measured in the same run.
 struct SystemFigures {
@@ -52,7 +63,8 @@ const ThroughputRow* findRow(const std::vector<ThroughputRow>& rows, const std::
 
 void printThroughputTable(std::ostream& out, const std::vector<ThroughputRow>& rows);
 
-// "wetgran/LIGGGHTS at 1 thread: 3.1x" and "speed-up 1 -> 2 threads" lines.
+// "wetgran/LIGGGHTS at 1 thread: 3.1x" (by wall clock, and by CPU time at 1 thread) and
+// "speed-up 1 -> 2 threads" lines.
 void printRatios(std::ostream& out, const std::vector<ThroughputRow>& rows,
                  const std::string& system, const std::vector<int>& threads);
 

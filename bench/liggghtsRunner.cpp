@@ -1,13 +1,16 @@
 #include "bench/liggghtsRunner.hpp"
 
 #include <fcntl.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cctype>
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
+#include <chrono>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -29,6 +32,30 @@ std::string tailOf(const std::string& path, std::size_t chars) {
   all << in.rdbuf();
   const std::string text = all.str();
   return text.size() > chars ? text.substr(text.size() - chars) : text;
+}
+
+// utime + stime (+ those of reaped children) of a process [s], from /proc/PID/stat.
+double ownCpuSeconds(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+  std::string text;
+  std::getline(in, text);
+  const auto close = text.rfind(')');  // the command name may contain spaces
+  if (close == std::string::npos) return 0.0;
+  std::istringstream fields(text.substr(close + 2));
+  std::string f;
+  double ticks = 0;
+  for (int field = 3; field <= 17 && fields >> f; ++field)
+    if (field >= 14) ticks += std::stod(f);  // utime, stime, cutime, cstime
+  return ticks / double(::sysconf(_SC_CLK_TCK));
+}
+
+// A process and its live children (mpirun's ranks): their CPU time [s].
+double treeCpuSeconds(pid_t pid) {
+  double cpu = ownCpuSeconds(pid);
+  std::ifstream children("/proc/" + std::to_string(pid) + "/task/" + std::to_string(pid) +
+                         "/children");
+  for (pid_t child; children >> child;) cpu += ownCpuSeconds(child);
+  return cpu;
 }
 
 }  // namespace
@@ -98,6 +125,7 @@ LiggghtsLog runLiggghts(const LiggghtsJob& job) {
   for (const auto& [name, value] : job.variables) args.insert(args.end(), {"-var", name, value});
   const std::string screen = job.workDir + "/" + job.logFile + ".screen";
 
+  const auto started = std::chrono::steady_clock::now();
   const pid_t pid = ::fork();
   if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
   if (pid == 0) {
@@ -111,14 +139,45 @@ LiggghtsLog runLiggghts(const LiggghtsJob& job) {
     ::execv(argv[0], argv.data());
     ::_exit(127);
   }
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  // Sample the CPU time of the process tree while it runs, so that the CPU time of the
+  // timed loop alone (its last loopSeconds of wall clock) can be told apart from set-up
+  // and the untimed steps: on a shared machine that is the fair 1-process figure.
+  std::vector<std::pair<double, double>> samples;  // (wall since start, CPU seconds)
+  for (;;) {
+    siginfo_t info{};
+    if (::waitid(P_PID, id_t(pid), &info, WEXITED | WNOHANG | WNOWAIT) == 0 && info.si_pid == pid)
+      break;
+    samples.emplace_back(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(),
+        treeCpuSeconds(pid));
+    ::usleep(20000);
   }
+  int status = 0;
+  struct rusage usage {};
+  // wait4 also counts the MPI ranks that mpirun waited for.
+  while (::wait4(pid, &status, 0, &usage) < 0 && errno == EINTR) {
+  }
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
     throw std::runtime_error("LIGGGHTS failed (" + args.front() + " -in " + job.input +
                              " in " + job.workDir + "); the end of its output:\n" +
                              tailOf(screen, 1500));
-  return readLiggghtsLog(job.workDir + "/" + job.logFile);
+  LiggghtsLog log = readLiggghtsLog(job.workDir + "/" + job.logFile);
+  const auto seconds = [](const timeval& t) { return double(t.tv_sec) + 1e-6 * double(t.tv_usec); };
+  const double cpuTotal = seconds(usage.ru_utime) + seconds(usage.ru_stime);
+  log.cpuShare = cpuTotal / (wall * std::max(1, job.processes));
+  // The loop ended just before the process did (only the timing summary follows).
+  const double loopStart = wall - log.loopSeconds;
+  double cpuAtStart = -1;
+  for (std::size_t k = 1; k < samples.size(); ++k)
+    if (samples[k - 1].first <= loopStart && loopStart <= samples[k].first) {
+      const auto& [t0, c0] = samples[k - 1];
+      const auto& [t1, c1] = samples[k];
+      cpuAtStart = c0 + (c1 > c0 && t1 > t0 ? (c1 - c0) * (loopStart - t0) / (t1 - t0) : 0.0);
+    }
+  if (cpuAtStart >= 0) log.loopCpuSeconds = cpuTotal - cpuAtStart;
+  return log;
 }
 
 }  // namespace wetgran::bench

@@ -19,6 +19,10 @@ struct LiggghtsLog {
   double memoryMbytesPerProcess = 0;  // the last "Memory usage per processor = M Mbytes"
   double contactsPerParticle = -1;    // the last thermo row's "cnavg" column (-1: none)
   long neighbourBuilds = -1;          // the last "Neighbor list builds = B"
+  // Filled by runLiggghts: CPU time / (wall time x processes) of the whole process.
+  double cpuShare = -1;
+  // CPU time of the timed loop alone [s], from samples of the process tree (-1: unknown).
+  double loopCpuSeconds = -1;
 };
 
 // Parses a log written by `liggghts -log FILE`; throws if it has no "Loop time of".

@@ -1,5 +1,7 @@
 #include "bench/machine.hpp"
 
+#include <time.h>
+
 #include <algorithm>
 #include <fstream>
 #include <sstream>
@@ -75,6 +77,17 @@ std::size_t residentBytes() {
     }
   return 0;
 }
+
+namespace {
+double processCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+}  // namespace
+
+CpuClock::CpuClock() : start_(processCpuSeconds()) {}
+double CpuClock::secondsSince() const { return processCpuSeconds() - start_; }
 
 double median(std::vector<double> values) {
   if (values.empty()) return 0.0;

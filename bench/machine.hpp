@@ -19,6 +19,16 @@ double loadAverage1min();        // /proc/loadavg, first field
 // Resident set size of this process now [bytes] (/proc/self/status VmRSS).
 std::size_t residentBytes();
 
+// CPU time of this process (all threads) since construction.
+class CpuClock {
+ public:
+  CpuClock();
+  double secondsSince() const;
+
+ private:
+  double start_;
+};
+
 double median(std::vector<double> values);
 
 }  // namespace wetgran::bench

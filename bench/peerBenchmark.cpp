@@ -1,9 +1,7 @@
 #include "bench/peerBenchmark.hpp"
 
-#include <chrono>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <ostream>
 #include <stdexcept>
 
@@ -29,12 +27,6 @@ struct StartState {
   std::vector<dem::PairHistory> histories;
   dem::DemListState list;
 };
-
-double secondsOf(const std::function<void()>& work) {
-  const auto t0 = std::chrono::steady_clock::now();
-  work();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 // The settled packing: LIGGGHTS' own (in.settle) where LIGGGHTS runs, so that both codes
 // start from the very same particles; else wetgran settles the same slab itself.
@@ -108,8 +100,8 @@ PeerBenchResult runPeerBenchmark(const PeerBenchOptions& o, std::ostream& progre
 
   std::vector<ThroughputRow> wetgran, liggghts;
   for (int t : o.threads) {
-    wetgran.push_back({kSystem, "wetgran", t, n, o.nbench, {}});
-    liggghts.push_back({kSystem, "LIGGGHTS", t, n, o.nbench, {}});
+    wetgran.push_back({kSystem, "wetgran", t, n, o.nbench, {}, {}});
+    liggghts.push_back({kSystem, "LIGGGHTS", t, n, o.nbench, {}, {}});
   }
   LiggghtsLog lastLog;
   for (int rep = 0; rep < o.reps; ++rep) {
@@ -117,7 +109,7 @@ PeerBenchResult runPeerBenchmark(const PeerBenchOptions& o, std::ostream& progre
       dem::DemSettings s = slab.settings;
       s.threads = o.threads[k];
       dem::DemSystem sys(s, start.particles, start.histories, start.list);
-      wetgran[k].seconds.push_back(secondsOf([&] { sys.run(o.nbench); }));
+      timeRun(wetgran[k], [&] { sys.run(o.nbench); });
       progress << "[bench] wetgran  " << o.threads[k] << " thread(s), run " << rep + 1 << ": "
                << wetgran[k].seconds.back() << " s\n";
       if (rep == 0 && k == 0) {
@@ -143,6 +135,11 @@ PeerBenchResult runPeerBenchmark(const PeerBenchOptions& o, std::ostream& progre
                                  std::to_string(log.atoms) + " atoms, expected " +
                                  std::to_string(o.nbench) + " with " + std::to_string(n));
       liggghts[k].seconds.push_back(log.loopSeconds);
+      // CPU time of the timed loop where the samples caught its start, else a share of
+      // the whole process' CPU time.
+      liggghts[k].cpuSeconds.push_back(log.loopCpuSeconds >= 0
+                                           ? log.loopCpuSeconds
+                                           : log.cpuShare * log.loopSeconds * log.processes);
       progress << "[bench] LIGGGHTS " << o.threads[k] << " process(es), run " << rep + 1 << ": "
                << log.loopSeconds << " s\n";
       if (rep == 0 && k == 0) lastLog = log;
