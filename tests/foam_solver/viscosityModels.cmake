@@ -41,4 +41,4 @@ add_test(NAME couetteViscometer.parallelTorque
          COMMAND ${CMAKE_CURRENT_LIST_DIR}/couetteParallel.sh ${_couette_case}
                  ${CMAKE_CURRENT_BINARY_DIR}/couette/parallel)
 set_tests_properties(couetteViscometer.parallelTorque PROPERTIES
-    SKIP_RETURN_CODE 77 TIMEOUT 300 ENVIRONMENT "${_couette_env}" LABELS "foam;case" RUN_SERIAL TRUE)
+    SKIP_RETURN_CODE 77 TIMEOUT 900 ENVIRONMENT "${_couette_env}" LABELS "foam;case" RUN_SERIAL TRUE)

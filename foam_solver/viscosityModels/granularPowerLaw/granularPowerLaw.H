@@ -83,10 +83,6 @@ class granularPowerLaw
         dimensionedScalar rhoP_;
 
 
-    // Private Member Functions
-
-
-
 protected:
 
     // Protected Member Functions

@@ -101,7 +101,6 @@ class muI
 
     // Private Member Functions
 
-
         //- Jop et al. mu(I) and its derivative
         scalar muJop(const scalar I) const;
         scalar dMuJop(const scalar I) const;
