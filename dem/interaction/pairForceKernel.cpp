@@ -1,5 +1,6 @@
 #include "dem/interaction/pairForceKernel.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "dem/interaction/rollingResistance.hpp"
@@ -51,102 +52,130 @@ double capillaryForce(const PairLaw& law, double gap, double radius) {
 
 namespace {
 
+// Block-local copies of the pair data in structure-of-arrays form: the gather pass
+// fills them (indirect loads, scalar), the compute pass then runs on contiguous arrays
+// only, which vectorises on any x86-64 (SSE2) and widens with -march=native.
+struct PairScratch {
+  alignas(64) double dx[kPairBlock], dy[kPairBlock], dz[kPairBlock];
+  alignas(64) double dvx[kPairBlock], dvy[kPairBlock], dvz[kPairBlock];
+  alignas(64) double wix[kPairBlock], wiy[kPairBlock], wiz[kPairBlock];
+  alignas(64) double wjx[kPairBlock], wjy[kPairBlock], wjz[kPairBlock];
+  alignas(64) double ri[kPairBlock], rj[kPairBlock];
+  alignas(64) double cx[kPairBlock], cy[kPairBlock], cz[kPairBlock];
+  alignas(64) double br[kPairBlock];
+};
+
 template <CapillaryLaw Law>
 void pairBlock(const PairLaw& law, const PairKernelInput& in, std::size_t k0, std::size_t k1,
                PairBlockResult& out) {
-  const Vec3* __restrict x = in.x;
-  const Vec3* __restrict v = in.v;
-  const Vec3* __restrict w = in.w;
+  thread_local PairScratch scratch;
+  PairScratch& b = scratch;
+  const double* __restrict x = in.x->data();
+  const double* __restrict v = in.v->data();
+  const double* __restrict w = in.w->data();
   const double* __restrict rad = in.radius;
   const std::uint32_t* __restrict pi = in.first;
   const std::uint32_t* __restrict pj = in.second;
   const std::uint8_t* __restrict img = in.image;
-  Vec3* __restrict chi = in.tangential;
+  double* __restrict chi = in.tangential->data();
   std::uint8_t* __restrict bridge = in.bridge;
   const double* cosA = in.images->cosA;
   const double* sinA = in.images->sinA;
   const double* shX = in.images->shiftX;
+  const std::size_t m = k1 - k0;
+
+  // Pass 1: gather, j seen through its image in i's frame.
+  for (std::size_t q = 0; q < m; ++q) {
+    const std::size_t k = k0 + q;
+    const std::size_t i = 3 * std::size_t(pi[k]), j = 3 * std::size_t(pj[k]);
+    const int c = img[k];
+    const double ca = cosA[c], sa = sinA[c];
+    b.dx[q] = x[i] - (ca * x[j] - sa * x[j + 1] + shX[c]);
+    b.dy[q] = x[i + 1] - (sa * x[j] + ca * x[j + 1]);
+    b.dz[q] = x[i + 2] - x[j + 2];
+    b.dvx[q] = v[i] - (ca * v[j] - sa * v[j + 1]);
+    b.dvy[q] = v[i + 1] - (sa * v[j] + ca * v[j + 1]);
+    b.dvz[q] = v[i + 2] - v[j + 2];
+    b.wix[q] = w[i];
+    b.wiy[q] = w[i + 1];
+    b.wiz[q] = w[i + 2];
+    b.wjx[q] = ca * w[j] - sa * w[j + 1];
+    b.wjy[q] = sa * w[j] + ca * w[j + 1];
+    b.wjz[q] = w[j + 2];
+    b.ri[q] = rad[pi[k]];
+    b.rj[q] = rad[pj[k]];
+    b.cx[q] = chi[3 * k];
+    b.cy[q] = chi[3 * k + 1];
+    b.cz[q] = chi[3 * k + 2];
+    if constexpr (Law != CapillaryLaw::none) b.br[q] = bridge[k];
+  }
+
   const double kn = law.kn, gn = law.gn, kt = law.kt, gt = law.gt, mu = law.mu, dt = law.dt;
   const double invKt = kt > 0.0 ? 1.0 / kt : 0.0;
   const double sigma = law.surfaceTension, cosT = law.cosTheta, vb = law.bridgeVolume;
   const double invVb = vb > 0.0 ? 1.0 / vb : 0.0;
   const double sA = law.sCritA, sB = law.sCritB;
-  const std::size_t m = k1 - k0;
 
+  // Pass 2: all pair forces of the block, contiguous arrays only (vectorised).
 #pragma omp simd
   for (std::size_t q = 0; q < m; ++q) {
-    const std::size_t k = k0 + q;
-    const std::uint32_t i = pi[k], j = pj[k];
-    const int c = img[k];
-    const double ca = cosA[c], sa = sinA[c];
-    // j's image in i's frame.
-    const double xjx = ca * x[j].x() - sa * x[j].y() + shX[c];
-    const double xjy = sa * x[j].x() + ca * x[j].y();
-    const double xjz = x[j].z();
-    const double vjx = ca * v[j].x() - sa * v[j].y(), vjy = sa * v[j].x() + ca * v[j].y(),
-                 vjz = v[j].z();
-    const double wjx = ca * w[j].x() - sa * w[j].y(), wjy = sa * w[j].x() + ca * w[j].y(),
-                 wjz = w[j].z();
-    const double dx = x[i].x() - xjx, dy = x[i].y() - xjy, dz = x[i].z() - xjz;
+    const double dx = b.dx[q], dy = b.dy[q], dz = b.dz[q];
     const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
     const double invR = 1.0 / r;
     const double nx = dx * invR, ny = dy * invR, nz = dz * invR;
-    const double ri = rad[i], rj = rad[j];
+    const double ri = b.ri[q], rj = b.rj[q];
     const double delta = ri + rj - r;  // Eq. 7
-    const bool contact = delta > 0.0;
+    const double on = delta > 0.0 ? 1.0 : 0.0;
     const double ai = ri - 0.5 * delta, aj = rj - 0.5 * delta;
     // Relative velocity of i's contact point with respect to j's.
-    const double sx = ai * w[i].x() + aj * wjx, sy = ai * w[i].y() + aj * wjy,
-                 sz = ai * w[i].z() + aj * wjz;
-    const double vrx = v[i].x() - vjx - (sy * nz - sz * ny);
-    const double vry = v[i].y() - vjy - (sz * nx - sx * nz);
-    const double vrz = v[i].z() - vjz - (sx * ny - sy * nx);
+    const double sx = ai * b.wix[q] + aj * b.wjx[q], sy = ai * b.wiy[q] + aj * b.wjy[q],
+                 sz = ai * b.wiz[q] + aj * b.wjz[q];
+    const double vrx = b.dvx[q] - (sy * nz - sz * ny);
+    const double vry = b.dvy[q] - (sz * nx - sx * nz);
+    const double vrz = b.dvz[q] - (sx * ny - sy * nx);
     const double vn = vrx * nx + vry * ny + vrz * nz;
     const double vtx = vrx - vn * nx, vty = vry - vn * ny, vtz = vrz - vn * nz;
     // Eq. 8 (vn > 0 = separating, so the dashpot term is -gamma_n vn).
-    const double fn = contact ? kn * delta - gn * vn : 0.0;
+    const double fn = on * (kn * delta - gn * vn);
     // Eq. 9: spring turned into the tangent plane (length kept), then integrated.
-    double cx = chi[k].x(), cy = chi[k].y(), cz = chi[k].z();
+    double cx = b.cx[q], cy = b.cy[q], cz = b.cz[q];
     const double before = cx * cx + cy * cy + cz * cz;
     const double cn = cx * nx + cy * ny + cz * nz;
     cx -= cn * nx;
     cy -= cn * ny;
     cz -= cn * nz;
     const double after = cx * cx + cy * cy + cz * cz;
-    const double keep = after > 0.0 ? std::sqrt(before / after) : 0.0;
+    const double keep = std::sqrt(before / (after + 1e-300));
     cx = cx * keep + vtx * dt;
     cy = cy * keep + vty * dt;
     cz = cz * keep + vtz * dt;
     double ftx = -kt * cx - gt * vtx, fty = -kt * cy - gt * vty, ftz = -kt * cz - gt * vtz;
     // Eq. 10: Coulomb limit on the mechanical normal force.
-    const double limit = mu * (fn > 0.0 ? fn : 0.0);
+    const double limit = mu * std::max(fn, 0.0);
     const double ftsq = ftx * ftx + fty * fty + ftz * ftz;
     const bool slide = ftsq > limit * limit;
-    const double scale = slide ? limit / std::sqrt(ftsq) : 1.0;
+    const double scale = std::min(1.0, limit / std::sqrt(ftsq + 1e-300));
     ftx *= scale;
     fty *= scale;
     ftz *= scale;
     cx = slide ? -(ftx + gt * vtx) * invKt : cx;
     cy = slide ? -(fty + gt * vty) * invKt : cy;
     cz = slide ? -(ftz + gt * vtz) * invKt : cz;
-    ftx = contact ? ftx : 0.0;
-    fty = contact ? fty : 0.0;
-    ftz = contact ? ftz : 0.0;
-    chi[k] = Vec3(contact ? cx : 0.0, contact ? cy : 0.0, contact ? cz : 0.0);
+    ftx *= on;
+    fty *= on;
+    ftz *= on;
+    b.cx[q] = on * cx;
+    b.cy[q] = on * cy;
+    b.cz[q] = on * cz;
     // Eq. 11-12: bridge formed at contact, kept while s <= s_crit.
     double fc = 0.0;
-    if constexpr (Law != CapillaryLaw::none) {
+    if constexpr (Law == CapillaryLaw::willettSimple) {
       const double rb = 2.0 * ri * rj / (ri + rj);
       const double s = -delta;
-      const bool intact = delta >= 0.0 || (bridge[k] != 0 && s <= sA + sB / rb);
-      bridge[k] = intact ? 1 : 0;
-      const double sp = s > 0.0 ? s : 0.0;
-      if constexpr (Law == CapillaryLaw::willettSimple) {
-        const double sh = sp * std::sqrt(rb * invVb);
-        fc = intact ? 2.0 * M_PI * sigma * rb * cosT / (1.0 + 1.05 * sh + 2.5 * sh * sh) : 0.0;
-      } else {
-        fc = intact ? capillaryForce(law, s, rb) : 0.0;
-      }
+      const double intact = (delta >= 0.0) | ((b.br[q] != 0.0) & (s <= sA + sB / rb)) ? 1.0 : 0.0;
+      b.br[q] = intact;
+      const double sh = std::max(s, 0.0) * std::sqrt(rb * invVb);
+      fc = intact * 2.0 * M_PI * sigma * rb * cosT / (1.0 + 1.05 * sh + 2.5 * sh * sh);
     }
     const double fnet = fn - fc;  // capillary attraction acts along -n on i
     out.fx[q] = fnet * nx + ftx;
@@ -162,19 +191,48 @@ void pairBlock(const PairLaw& law, const PairKernelInput& in, std::size_t k0, st
     out.tjz[q] = -aj * nfz;
   }
 
+  // The full Willett form (logs and exps): a scalar pass over the block.
+  if constexpr (Law == CapillaryLaw::willettFull) {
+    for (std::size_t q = 0; q < m; ++q) {
+      const double dx = b.dx[q], dy = b.dy[q], dz = b.dz[q];
+      const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
+      const double ri = b.ri[q], rj = b.rj[q], rb = 2.0 * ri * rj / (ri + rj);
+      const double delta = ri + rj - r, s = -delta;
+      const bool intact = delta >= 0.0 || (b.br[q] != 0.0 && s <= sA + sB / rb);
+      b.br[q] = intact ? 1.0 : 0.0;
+      if (!intact) continue;
+      const double fc = capillaryForce(law, s, rb) / r;
+      out.fx[q] -= fc * dx;
+      out.fy[q] -= fc * dy;
+      out.fz[q] -= fc * dz;
+    }
+  }
+
+  // Write the histories back.
+  for (std::size_t q = 0; q < m; ++q) {
+    const std::size_t k = k0 + q;
+    chi[3 * k] = b.cx[q];
+    chi[3 * k + 1] = b.cy[q];
+    chi[3 * k + 2] = b.cz[q];
+    if constexpr (Law != CapillaryLaw::none) bridge[k] = b.br[q] != 0.0 ? 1 : 0;
+  }
+
   // Rolling and torsion resistance: off by default, scalar pass when on.
   if (in.rolling || in.torsion) {
     for (std::size_t q = 0; q < m; ++q) {
       const std::size_t k = k0 + q;
       const std::uint32_t i = pi[k], j = pj[k];
       const int c = img[k];
-      const Vec3 d = x[i] - in.images->position(x[j], c);
+      const Vec3* X = in.x;
+      const Vec3* V = in.v;
+      const Vec3* W = in.w;
+      const Vec3 d = X[i] - in.images->position(X[j], c);
       const double r = d.norm();
       const double delta = rad[i] + rad[j] - r;
       const Vec3 n = d / r;
-      const Vec3 wrel = w[i] - in.images->vector(w[j], c);
+      const Vec3 wrel = W[i] - in.images->vector(W[j], c);
       const double reff = rad[i] * rad[j] / (rad[i] + rad[j]);
-      const double vn = (v[i] - in.images->vector(v[j], c)).dot(n);
+      const double vn = (V[i] - in.images->vector(V[j], c)).dot(n);
       const double fn = delta > 0.0 ? law.kn * delta - law.gn * vn : 0.0;
       Vec3 t = Vec3::Zero();
       if (in.rolling) {
