@@ -26,6 +26,10 @@ rule=$(sed -n 's|^ *#include *"flowRules/\([^"]*\)".*|\1|p' constant/transportPr
 ventFiles=""
 for k in $(seq 1 $nVents); do need vent${k}Flow surfaceFieldValue.dat; ventFiles="$ventFiles $(series vent${k}Flow surfaceFieldValue.dat)"; done
 
+# sand in the domain at t = 0: the nozzle is filled for a pressure shot (Allrun: setFields)
+V0=0
+[ "$inletType" = pressure ] && V0=$(awk -v a=$nozzleX0 -v b=$nozzleX1 -v y0=$boxY1 -v y1=$nozzleY1 -v h=$cellSizeMM 'BEGIN { printf "%.12g", (b - a) * (y1 - y0) * h * 1e-9 }')
+
 # Tag every line with its source so one awk pass can join the series on time.
 {
     for f in $(series sandInBox volFieldValue.dat); do sed 's/^/box /' $f; done
@@ -35,7 +39,7 @@ for k in $(seq 1 $nVents); do need vent${k}Flow surfaceFieldValue.dat; ventFiles
     for k in $(seq 1 $nVents); do
         for f in $(series vent${k}Flow surfaceFieldValue.dat); do sed "s/^/v$k /" $f; done
     done
-} | awk -v nv=$nVents -v thr=$fillThreshold -v rule="$rule" -v csv=$out/fillFraction.csv \
+} | awk -v nv=$nVents -v V0=$V0 -v thr=$fillThreshold -v rule="$rule" -v csv=$out/fillFraction.csv \
         -v sum=$out/summary.txt '
 $2 == "#" && $3 == "Volume" && $1 == "box" { Vbox = $5 + 0; next }
 $2 ~ /^#/ { next }
@@ -58,7 +62,7 @@ END {
         Vin += inflow[t] * dt
         for (k = 1; k <= nv; k++) { Vout += vout[k, t] * dt; lost[k] += vout[k, t] * dt; air[k] += vair[k, t] * dt }
         f = box[t] / Vbox
-        err = (Vin > 0) ? (Vin - Vout - tot[t]) / Vin : 0
+        err = (Vin > 0) ? (Vin - Vout - (tot[t] - V0)) / Vin : 0
         if (Vin > 0.01 * Vbox && (err < 0 ? -err : err) > maxErr) maxErr = (err < 0 ? -err : err)
         if (amin[t] < lo) lo = amin[t]; if (amax[t] > hi) hi = amax[t]
         if (tFill < 0 && f >= thr) tFill = tv[n]
@@ -75,7 +79,7 @@ END {
     printf "sand in through the nozzle  %.6e m^3\n", Vin > sum
     printf "sand out through the vents  %.6e m^3 (%.2f %% of the inflow)\n", Vout, (Vin > 0 ? 100 * Vout / Vin : 0) > sum
     for (k = 1; k <= nv; k++) printf "  vent%d: sand %.4e m^3, air %.4e m^3\n", k, lost[k], air[k] > sum
-    printf "conservation |in - out - sand in domain|/in: end %.3e, max %.3e\n", (Vin > 0 ? (Vin - Vout - tot[T[nt]]) / Vin : 0), maxErr > sum
+    printf "conservation |in - out - (sand in domain - initial)|/in: end %.3e, max %.3e\n", (Vin > 0 ? (Vin - Vout - (tot[T[nt]] - V0)) / Vin : 0), maxErr > sum
     printf "alpha bounds over the run   min %.6e, max %.10f\n", lo, hi > sum
 }'
 
