@@ -1,0 +1,33 @@
+#pragma once
+// The run loop of `wetgran-dem run` and `wetgran-dem resume`: drives the engine
+// (Simulation) through fill -> settle -> shear and owns everything around it: the run
+// folder, ParaView files, raw snapshots, on-line time averaging, checkpoints at a
+// wall-clock interval and at the end, the progress line, and a clean stop on Ctrl-C or
+// SIGTERM (checkpoint, then exit). A resumed run continues the same trajectory, bit for
+// bit for the same thread count, and writes the same files as an uninterrupted one.
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+
+#include "dem/config/parameters.hpp"
+
+namespace wetgran::dem::app {
+
+struct DriverOptions {
+  std::ostream* out = nullptr;       // progress and messages (nullptr: std::cout)
+  bool overwrite = false;            // start afresh in a folder that holds a run
+  std::int64_t stopAfterSteps = -1;  // >= 0: stop as if Ctrl-C came after this many steps
+                                     // of this session (for tests and benchmarks)
+};
+
+enum class RunOutcome { finished, stopped };
+
+// Starts a new run of `config` in `folder` (created if needed). Refuses a folder that
+// already holds a run unless options.overwrite. Throws std::runtime_error with a
+// message for the user on any failure.
+RunOutcome startRun(RunConfig config, const std::string& folder, const DriverOptions& options);
+
+// Continues the run in `folder` from its checkpoint.h5.
+RunOutcome resumeRun(const std::string& folder, const DriverOptions& options);
+
+}  // namespace wetgran::dem::app

@@ -1,0 +1,210 @@
+// Checkpoint and resume give an identical trajectory: a small split-bottom run
+// interrupted twice (once while settling, once while shearing) and resumed ends in
+// exactly the state, bit for bit, of the same run done in one go, and writes the same
+// snapshots. A run killed with SIGKILL while it writes checkpoints as fast as it can
+// always leaves a readable checkpoint, and resuming from it still ends identically.
+#include <gtest/gtest.h>
+
+#include "tests/dem/test_io_folder.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "dem/app/runDriver.hpp"
+#include "dem/app/snapshotList.hpp"
+#include "dem/config/configReader.hpp"
+#include "dem/io/checkpointFile.hpp"
+#include "dem/io/snapshotFile.hpp"
+
+extern char** environ;
+
+namespace fs = std::filesystem;
+using namespace wetgran::dem;
+using wetgran::dem::testing::freshFolder;
+
+namespace {
+
+
+// About 400 free particles in a 30 degree sector: fill, settle and shear in ~10 000 steps.
+std::string smallRun(int threads) {
+  return "name = \"resume test\"\nthreads = " + std::to_string(threads) + R"(
+[material.capillary]
+law = "willett_simple"
+bridge_volume_nl = 4.2
+contact_angle_deg = 10
+[cell]
+split_radius_mm = 30
+outer_radius_mm = 40
+fill_height_mm = 8
+sector_angle_deg = 30
+rotation_frequency_hz = 0.5
+[protocol]
+max_settle_time_s = 0.03
+shear_duration_s = 0.04
+[output]
+snapshot_start_s = 0.01
+snapshot_interval_s = 0.01
+vtk_interval_s = 0.02
+progress_interval_steps = 100000
+)";
+}
+
+void expectSameState(const SimulationState& a, const SimulationState& b) {
+  ASSERT_EQ(a.step, b.step);
+  EXPECT_EQ(a.phase, b.phase);
+  EXPECT_EQ(a.time, b.time);
+  EXPECT_EQ(a.wallAngle, b.wallAngle);
+  EXPECT_EQ(a.stepsSinceResort, b.stepsSinceResort);
+  ASSERT_EQ(a.particles.size(), b.particles.size());
+  std::size_t differing = 0;
+  for (std::size_t k = 0; k < a.particles.size(); ++k) {
+    if (a.particles.id[k] != b.particles.id[k] || a.particles.position[k] != b.particles.position[k] ||
+        a.particles.velocity[k] != b.particles.velocity[k] ||
+        a.particles.angularVelocity[k] != b.particles.angularVelocity[k] ||
+        a.particles.force[k] != b.particles.force[k]) {
+      ++differing;
+    }
+  }
+  EXPECT_EQ(differing, 0u) << "particles whose state is not bit-identical";
+  ASSERT_EQ(a.histories.size(), b.histories.size());
+  std::size_t differingPairs = 0;
+  for (std::size_t k = 0; k < a.histories.size(); ++k) {
+    const PairHistory& x = a.histories[k];
+    const PairHistory& y = b.histories[k];
+    if (x.idLow != y.idLow || x.idHigh != y.idHigh || x.tangentialSpring != y.tangentialSpring ||
+        x.bridgeIntact != y.bridgeIntact) {
+      ++differingPairs;
+    }
+  }
+  EXPECT_EQ(differingPairs, 0u) << "pair histories that are not bit-identical";
+}
+
+void expectSameSnapshots(const fs::path& a, const fs::path& b) {
+  const auto listA = app::listSnapshots(a / "snapshots");
+  const auto listB = app::listSnapshots(b / "snapshots");
+  ASSERT_EQ(listA.size(), listB.size());
+  ASSERT_GT(listA.size(), 2u);
+  for (std::size_t k = 0; k < listA.size(); ++k) {
+    EXPECT_EQ(listA[k].step, listB[k].step);
+    const Snapshot x = readSnapshot(listA[k].path.string());
+    const Snapshot y = readSnapshot(listB[k].path.string());
+    EXPECT_EQ(x.position, y.position) << listB[k].path;
+    EXPECT_EQ(x.velocity, y.velocity) << listB[k].path;
+    ASSERT_EQ(x.contacts.size(), y.contacts.size());
+    for (std::size_t c = 0; c < x.contacts.size(); ++c) {
+      EXPECT_EQ(x.contacts[c].force, y.contacts[c].force);
+    }
+  }
+}
+
+void resumeGivesTheSameTrajectory(int threads) {
+  const fs::path root = freshFolder("threads" + std::to_string(threads));
+  const RunConfig config = configFromText(smallRun(threads), "resume_test.toml");
+  std::ostringstream log;
+  app::DriverOptions quiet;
+  quiet.out = &log;
+
+  ASSERT_EQ(app::startRun(config, (root / "whole").string(), quiet), app::RunOutcome::finished);
+
+  app::DriverOptions stopWhileSettling = quiet;
+  stopWhileSettling.stopAfterSteps = 6007;
+  ASSERT_EQ(app::startRun(config, (root / "pieces").string(), stopWhileSettling), app::RunOutcome::stopped);
+  EXPECT_EQ(io::readCheckpoint((root / "pieces" / "checkpoint.h5").string()).state.phase, Phase::settle);
+  app::DriverOptions stopWhileShearing = quiet;
+  stopWhileShearing.stopAfterSteps = 4501;
+  ASSERT_EQ(app::resumeRun((root / "pieces").string(), stopWhileShearing), app::RunOutcome::stopped);
+  EXPECT_EQ(io::readCheckpoint((root / "pieces" / "checkpoint.h5").string()).state.phase, Phase::shear);
+  ASSERT_EQ(app::resumeRun((root / "pieces").string(), quiet), app::RunOutcome::finished);
+
+  const io::Checkpoint whole = io::readCheckpoint((root / "whole" / "checkpoint.h5").string());
+  const io::Checkpoint pieces = io::readCheckpoint((root / "pieces" / "checkpoint.h5").string());
+  EXPECT_EQ(whole.state.phase, Phase::done);
+  EXPECT_EQ(whole.configText, pieces.configText);
+  expectSameState(whole.state, pieces.state);
+  expectSameSnapshots(root / "whole", root / "pieces");
+  fs::remove_all(root);
+}
+
+}  // namespace
+
+TEST(CheckpointResume, InterruptedTwiceEqualsUninterruptedOneThread) { resumeGivesTheSameTrajectory(1); }
+
+TEST(CheckpointResume, InterruptedTwiceEqualsUninterruptedTwoThreads) { resumeGivesTheSameTrajectory(2); }
+
+TEST(CheckpointResume, ResumeRefusesAFolderWithoutCheckpoint) {
+  const fs::path root = freshFolder("empty");
+  try {
+    app::resumeRun(root.string(), app::DriverOptions{});
+    FAIL() << "resumed from nothing";
+  } catch (const std::runtime_error& error) {
+    EXPECT_NE(std::string(error.what()).find("no checkpoint.h5"), std::string::npos) << error.what();
+  }
+  fs::remove_all(root);
+}
+
+TEST(CheckpointResume, StartRefusesAFolderThatHoldsARun) {
+  const fs::path root = freshFolder("occupied");
+  const RunConfig config = configFromText(smallRun(1), "resume_test.toml");
+  std::ostringstream log;
+  app::DriverOptions options;
+  options.out = &log;
+  options.stopAfterSteps = 10;
+  app::startRun(config, root.string(), options);
+  EXPECT_THROW(app::startRun(config, root.string(), options), std::runtime_error);
+  options.overwrite = true;
+  EXPECT_EQ(app::startRun(config, root.string(), options), app::RunOutcome::stopped);
+  fs::remove_all(root);
+}
+
+#ifdef WETGRAN_DEM_EXE
+TEST(CheckpointResume, KillDashNineNeverLeavesACorruptCheckpoint) {
+  const fs::path root = freshFolder("kill9");
+  // Checkpoint after every chunk of steps, so that the kill lands inside a write often.
+  std::string text = smallRun(1);
+  text.replace(text.find("progress_interval_steps = 100000"), 32,
+               "progress_interval_steps = 200\ncheckpoint_interval_wall_s = 1e-9");
+  std::ofstream((root / "kill9.toml").string()) << text;
+  const std::string run = (root / "run").string();
+  const std::string config = (root / "kill9.toml").string();
+  std::vector<std::string> args = {WETGRAN_DEM_EXE, "run", config, "--out", run};
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  pid_t child = 0;
+  ASSERT_EQ(posix_spawn(&child, argv[0], &actions, nullptr, argv.data(), environ), 0);
+  // Wait until a few checkpoints have been written, then kill without warning.
+  const fs::path checkpoint = fs::path(run) / "checkpoint.h5";
+  for (int k = 0; k < 400 && !fs::exists(checkpoint); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  std::this_thread::sleep_for(std::chrono::milliseconds(150));
+  ::kill(child, SIGKILL);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  posix_spawn_file_actions_destroy(&actions);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it could be killed";
+
+  const io::Checkpoint survivor = io::readCheckpoint(checkpoint.string());  // must not throw
+  EXPECT_GT(survivor.state.step, 0);
+  std::ostringstream log;
+  app::DriverOptions quiet;
+  quiet.out = &log;
+  ASSERT_EQ(app::resumeRun(run, quiet), app::RunOutcome::finished);
+  // The same run done in one go, in-process.
+  ASSERT_EQ(app::startRun(configFromText(text, "kill9.toml"), (root / "whole").string(), quiet),
+            app::RunOutcome::finished);
+  expectSameState(io::readCheckpoint((root / "whole" / "checkpoint.h5").string()).state,
+                  io::readCheckpoint(checkpoint.string()).state);
+  fs::remove_all(root);
+}
+#endif
