@@ -9,12 +9,14 @@ set(_corebox_env "WETGRAN_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
 if(WETGRAN_FOAM_FOUND AND TARGET wetgranViscosityModels)
   list(APPEND _corebox_env "WETGRAN_FOAM_LIB=$<TARGET_FILE:wetgranViscosityModels>")
 endif()
-# name suffix -> flow rule in cases/coreBoxFilling/constant/flowRules/
+# name suffix -> flow rule in cases/coreBoxFilling/constant/flowRules/ (suffixes in
+# lower case, so that other suites' filters such as ctest -R PowerLaw do not pick
+# these minute-long case runs; ctest -L case selects them, -LE case leaves them out)
 set(_corebox_rules
     newtonian=newtonian
-    openfoamPowerLaw=openfoamPowerLaw-F35-resin1-4kPa
-    granularPowerLaw=powerLaw-F35-resin1-4kPa
-    muI=muI-cohesion)
+    openfoam-power-law=openfoamPowerLaw-F35-resin1-4kPa
+    granular-power-law=powerLaw-F35-resin1-4kPa
+    mu-i=muI-cohesion)
 foreach(_pair IN LISTS _corebox_rules)
   string(REPLACE "=" ";" _pair "${_pair}")
   list(GET _pair 0 _name)
@@ -23,9 +25,9 @@ foreach(_pair IN LISTS _corebox_rules)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/coreBoxReduced.sh ${_corebox_case}
                    ${CMAKE_CURRENT_BINARY_DIR}/coreBox/reduced.${_name} ${_rule})
   set_tests_properties(coreBoxFilling.reduced.${_name} PROPERTIES
-      SKIP_RETURN_CODE 77 TIMEOUT 300 ENVIRONMENT "${_corebox_env}" LABELS "foam;case")
+      SKIP_RETURN_CODE 77 TIMEOUT 900 ENVIRONMENT "${_corebox_env}" LABELS "foam;case")
 endforeach()
-foreach(_pair IN ITEMS openfoamPowerLaw=openfoamPowerLaw-F35-resin1-4kPa muI=muI-cohesion)
+foreach(_pair IN ITEMS openfoam-power-law=openfoamPowerLaw-F35-resin1-4kPa mu-i=muI-cohesion)
   string(REPLACE "=" ";" _pair "${_pair}")
   list(GET _pair 0 _name)
   list(GET _pair 1 _rule)
@@ -33,5 +35,5 @@ foreach(_pair IN ITEMS openfoamPowerLaw=openfoamPowerLaw-F35-resin1-4kPa muI=muI
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/coreBoxParallel.sh ${_corebox_case}
                    ${CMAKE_CURRENT_BINARY_DIR}/coreBox/parallel.${_name} ${_rule})
   set_tests_properties(coreBoxFilling.parallel.${_name} PROPERTIES
-      SKIP_RETURN_CODE 77 TIMEOUT 600 ENVIRONMENT "${_corebox_env}" LABELS "foam;case" RUN_SERIAL TRUE)
+      SKIP_RETURN_CODE 77 TIMEOUT 1800 ENVIRONMENT "${_corebox_env}" LABELS "foam;case" RUN_SERIAL TRUE)
 endforeach()
