@@ -56,6 +56,12 @@ const char* kDensityDims = "[1 -3 0 0 0 0 0]";
 const char* kViscosityDims = "[1 -1 -1 0 0 0 0]";
 const char* kRateDims = "[0 0 -1 0 0 0 0]";
 
+std::string strainRateFactorEntry(const std::optional<double>& f) {
+  if (!f) return "";
+  return "    strainRateFactor " + number(*f) +
+         ";  // the law's strain rate = this x OpenFOAM's (DEM cells: Eq. 16 has the 1/2)\n";
+}
+
 }  // namespace
 
 std::string flowRuleDictionary(const std::optional<MuICoeffs>& muI,
@@ -70,13 +76,26 @@ std::string flowRuleDictionary(const std::optional<MuICoeffs>& muI,
       << entry("I0", muI->I0, nullptr, muI->fit, "")
       << entry("c", muI->c, kPressureDims, muI->fit, "cohesion [Pa]")
       << entry("dP", muI->dP, kLengthDims, nullptr, "grain diameter [m]")
-      << entry("rhoP", muI->rhoP, kDensityDims, nullptr, "density in I [kg/m^3]") << "}\n\n";
+      << entry("rhoP", muI->rhoP, kDensityDims, nullptr, "density in I [kg/m^3]")
+      << strainRateFactorEntry(muI->strainRateFactor) << "}\n\n";
   }
   if (powerLaw) {
-    s << "granularPowerLawCoeffs    // eta = K (|gammadot|/gammaDotRef)^-alpha\n{\n"
-      << entry("K", powerLaw->K, kViscosityDims, powerLaw->fit, "eta at gammaDotRef [Pa s]")
-      << entry("alpha", powerLaw->alpha, nullptr, powerLaw->fit, "")
-      << entry("gammaDotRef", powerLaw->gammaDotRef, kRateDims, nullptr, "[1/s]") << "}\n\n";
+    const auto& g = *powerLaw;
+    if (g.inI) {
+      s << "granularPowerLawCoeffs    // eta = K (I/IRef)^-alpha,  I = gammadot dP / sqrt(p/rhoP)\n{\n"
+        << "    variable    I;\n"
+        << entry("K", g.K, kViscosityDims, g.fit, "eta at IRef [Pa s]")
+        << entry("alpha", g.alpha, nullptr, g.fit, "")
+        << entry("IRef", g.IRef, nullptr, nullptr, "")
+        << entry("dP", g.dP, kLengthDims, nullptr, "grain diameter [m]")
+        << entry("rhoP", g.rhoP, kDensityDims, nullptr, "density in I [kg/m^3]");
+    } else {
+      s << "granularPowerLawCoeffs    // eta = K (|gammadot|/gammaDotRef)^-alpha\n{\n"
+        << entry("K", g.K, kViscosityDims, g.fit, "eta at gammaDotRef [Pa s]")
+        << entry("alpha", g.alpha, nullptr, g.fit, "")
+        << entry("gammaDotRef", g.gammaDotRef, kRateDims, nullptr, "[1/s]");
+    }
+    s << strainRateFactorEntry(g.strainRateFactor) << "}\n\n";
   }
   s << "// ************************************************************************* //\n";
   return s.str();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -104,7 +105,9 @@ FlowPoints rheometerPoints(const RheometerData& data, const std::vector<Pressure
       out.tau.push_back(data.tau[i]);
       out.p.push_back(data.pe[i]);
       out.eta.push_back(data.eta[i]);
-      out.I.push_back(data.gammadot[i] * grainDiameter / std::sqrt(data.pe[i] / bulkDensity));  // Eq. 3
+      // Eq. 3; without external load (p_e = 0) I_g is undefined (paper section 2, dry sand).
+      out.I.push_back(data.pe[i] > 0.0 ? data.gammadot[i] * grainDiameter / std::sqrt(data.pe[i] / bulkDensity)
+                                       : std::numeric_limits<double>::quiet_NaN());
       out.series.push_back(l);
     }
   }

@@ -95,7 +95,8 @@ RheometerData readRheometerCsv(const std::filesystem::path& file) {
     const double gammadot = value(0);
     if (!(gammadot > 0.0)) throw std::runtime_error(where(0) + "the shear rate must be > 0");
     const double pe = value(3);
-    if (!(pe > 0.0)) throw std::runtime_error(where(3) + "the external pressure must be > 0");
+    // p_e = 0: no external load (the paper's dry runs); then I_g is undefined (Eq. 3).
+    if (!(pe >= 0.0)) throw std::runtime_error(where(3) + "the external pressure must be >= 0 (0: no load)");
     double tau = column[1] >= 0 ? value(1) : 0.0;
     double eta = column[2] >= 0 ? value(2) : 0.0;
     if (column[1] >= 0 && !(tau > 0.0)) {

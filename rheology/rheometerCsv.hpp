@@ -15,7 +15,7 @@ struct RheometerData {
   std::vector<double> gammadot;  // [1/s]
   std::vector<double> tau;       // |tau_g| [Pa]
   std::vector<double> eta;       // [Pa s]
-  std::vector<double> pe;        // external pressure [Pa]
+  std::vector<double> pe;        // external pressure [Pa]; 0 = no external load
   std::vector<std::size_t> line; // line of each row in the file
   std::size_t size() const { return gammadot.size(); }
 };

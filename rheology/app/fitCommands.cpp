@@ -162,6 +162,12 @@ double need(const std::optional<double>& v, const char* what, const char* option
   return *v;
 }
 
+// strainRateFactor of the written flow rule: 0.5 for DEM cells, none for rheometer data.
+std::optional<double> strainRateFactor(const CommonOptions& o, const Inputs& in) {
+  if (in.rheometer) return std::nullopt;
+  return o.cellsStrainRateFactor;
+}
+
 // The points of pressure level g (rheometer data) or all points (cells: one group).
 FlowPoints groupPoints(const Inputs& in, std::size_t g) {
   std::vector<std::size_t> rows;
@@ -189,9 +195,15 @@ void runMuI(const CommonOptions& o, const MuIOptions& m) {
   }
   opt.residual = m.residual == "mu" ? MuIResidual::kFrictionCoefficient : MuIResidual::kShearStress;
   const FitResult fit = fitMuI(in.points.I, in.points.p, in.points.tau, opt);
-  MuICoeffs coeffs{fit.value("muS"), fit.value("mu2"), fit.value("I0"), fit.value("c"),
-                   need(in.diameter, "particle diameter", "--particle-diameter"),
-                   need(in.density, "particle density", "--density"), &fit};
+  MuICoeffs coeffs;
+  coeffs.muS = fit.value("muS");
+  coeffs.mu2 = fit.value("mu2");
+  coeffs.I0 = fit.value("I0");
+  coeffs.c = fit.value("c");
+  coeffs.dP = need(in.diameter, "particle diameter", "--particle-diameter");
+  coeffs.rhoP = need(in.density, "particle density", "--density");
+  coeffs.fit = &fit;
+  coeffs.strainRateFactor = strainRateFactor(o, in);
   writeFileAtomically(o.output / "flowRule", flowRuleDictionary(coeffs, std::nullopt, provenance(o, in)));
   nlohmann::json j = document(o, in);
   j["fits"].push_back(fitToJson(fit));
@@ -220,7 +232,13 @@ void runFriction(const CommonOptions& o, const FrictionOptions& f) {
   // |tau| = mu_m p + c is mu(I) with muS = mu2 = mu_m (I0 then plays no part), so the
   // muI model runs it unchanged; written only where d_P and rho_P are known.
   if (in.diameter && in.density) {
-    MuICoeffs coeffs{fit.value("muM"), fit.value("muM"), 1.0, fit.value("c"), *in.diameter, *in.density, nullptr};
+    MuICoeffs coeffs;
+    coeffs.muS = coeffs.mu2 = fit.value("muM");
+    coeffs.I0 = 1.0;
+    coeffs.c = fit.value("c");
+    coeffs.dP = *in.diameter;
+    coeffs.rhoP = *in.density;
+    coeffs.strainRateFactor = strainRateFactor(o, in);
     std::string text = provenance(o, in) +
                        "\nconstant friction |tau| = muM p + c written as mu(I) with muS = mu2 = muM "
                        "(I0 has no effect); muM = " + std::to_string(fit.value("muM")) + " +- " +
@@ -240,23 +258,49 @@ void runPowerLaw(const CommonOptions& o, const PowerLawOptions& pl) {
   std::vector<FitResult> byRate, byI;
   // One fit per pressure level for rheometer data (paper Table 1), one for all cells.
   const std::size_t groups = in.rheometer ? in.levels.size() : 1;
+  const std::string variable = pl.flowRuleVariable.empty() ? (in.rheometer ? "gammadot" : "I") : pl.flowRuleVariable;
+  if (variable != "gammadot" && variable != "I") {
+    throw std::invalid_argument("--flow-rule-variable must be 'gammadot' or 'I', not '" + variable + "'");
+  }
+  const bool inIForm = variable == "I";
   for (std::size_t g = 0; g < groups; ++g) {
     const FlowPoints pts = groupPoints(in, g);
     FitResult rate = fitPowerLaw(pts.gammadot, pts.eta, {"gammadot", pl.reference});
-    FitResult inI = fitPowerLaw(pts.I, pts.eta, {"I", 1.0});
-    if (in.rheometer) rate.note = inI.note = in.points.seriesNames[g];
-    const GranularPowerLawCoeffs coeffs{rate.value("K"), rate.value("alpha"), pl.reference, &rate};
+    if (in.rheometer) rate.note = in.points.seriesNames[g];
+    // Without external load (p_e = 0) there is no I_g (Eq. 3): the gammadot law only.
+    const bool haveI = !in.rheometer || in.levels[g].pe > 0.0;
+    if (inIForm && !haveI) {
+      throw std::invalid_argument("the level p_e = 0 has no I_g (Eq. 3); use --flow-rule-variable gammadot");
+    }
+    FitResult inI = haveI ? fitPowerLaw(pts.I, pts.eta, {"I", 1.0}) : FitResult{};
+    inI.note = rate.note;
+    GranularPowerLawCoeffs coeffs;
+    coeffs.strainRateFactor = strainRateFactor(o, in);
+    if (inIForm) {
+      coeffs.inI = true;
+      coeffs.K = inI.value("K");
+      coeffs.alpha = inI.value("alpha");
+      coeffs.IRef = inI.value("IRef");
+      coeffs.dP = need(in.diameter, "particle diameter", "--particle-diameter");
+      coeffs.rhoP = need(in.density, "particle density", "--density");
+      coeffs.fit = &inI;
+    } else {
+      coeffs.K = rate.value("K");
+      coeffs.alpha = rate.value("alpha");
+      coeffs.gammaDotRef = pl.reference;
+      coeffs.fit = &rate;
+    }
     const std::string name = groups == 1 ? "flowRule" : "flowRule_pe" + levelName(in.levels[g].pe);
     writeFileAtomically(o.output / name, flowRuleDictionary(std::nullopt, coeffs, provenance(o, in) +
                                                                 (rate.note.empty() ? "" : "\n" + rate.note)));
-    nlohmann::json entry = fitToJson(rate);
-    entry["flowRuleFile"] = name;
-    if (in.rheometer) entry["pe"] = in.levels[g].pe;
-    j["fits"].push_back(entry);
-    j["fits"].push_back(fitToJson(inI));
+    nlohmann::json rateJson = fitToJson(rate), iJson = haveI ? fitToJson(inI) : nlohmann::json();
+    (inIForm ? iJson : rateJson)["flowRuleFile"] = name;
+    if (in.rheometer) rateJson["pe"] = iJson["pe"] = in.levels[g].pe;
+    j["fits"].push_back(rateJson);
+    if (haveI) j["fits"].push_back(iJson);
     r.outputs.push_back(name);
     byRate.push_back(rate);
-    byI.push_back(inI);
+    if (haveI) byI.push_back(inI);
   }
   r.title = in.rheometer ? "power-law flow rules per pressure level (paper Eq. 2, Table 1)"
                          : "local power-law flow rules";
@@ -299,7 +343,11 @@ void runTable(const CommonOptions& o, const MuTableOptions& t) {
   const Inputs in = load(o);
   requireCells(in, "table");
   const MuTable table = binMuTable(in.points, t);
-  writeFileAtomically(o.output / "muTable", muTableDictionary(table, provenance(o, in)));
+  writeFileAtomically(o.output / "muTable",
+                      muTableDictionary(table, provenance(o, in) +
+                                                   "\nI and mu from DEM cells: set strainRateFactor " +
+                                                   std::to_string(o.cellsStrainRateFactor) +
+                                                   " in granularTableCoeffs (paper Eq. 16 has the 1/2)"));
   nlohmann::json j = document(o, in);
   j["muTable"] = muTableToJson(table);
   Report r;

@@ -22,6 +22,9 @@ struct CommonOptions {
   std::optional<double> particleDiameter, density;
   double pressureTolerance = 0.05;
   double gammadotMin = 0.0, gammadotMax = 1e300;
+  // DEM cells: their strain rate (paper Eq. 16, with the 1/2) is half of OpenFOAM's,
+  // so their flow rules carry strainRateFactor 0.5 (docs/file-formats.md).
+  double cellsStrainRateFactor = 0.5;
 };
 
 struct MuIOptions {
@@ -33,6 +36,7 @@ struct FrictionOptions {
 };
 struct PowerLawOptions {
   double reference = 1.0;  // gammaDotRef [1/s]
+  std::string flowRuleVariable;  // "gammadot" or "I"; "" = gammadot for rheometer data, I for cells
 };
 struct PiecewiseOptions {
   std::size_t breaks = 2;

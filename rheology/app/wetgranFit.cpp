@@ -47,6 +47,9 @@ void addCommon(CLI::App* cmd, CommonOptions& o) {
   cmd->add_option("--gammadot-min", o.gammadotMin, "use rows with gammadot_g >= this [1/s]")
       ->capture_default_str()->group(rh);
   cmd->add_option("--gammadot-max", o.gammadotMax, "use rows with gammadot_g <= this [1/s]")->group(rh);
+  cmd->add_option("--cells-strain-rate-factor", o.cellsStrainRateFactor,
+                  "strainRateFactor written for DEM cells (their gammadot, Eq. 16, is half OpenFOAM's)")
+      ->capture_default_str()->check(CLI::PositiveNumber)->group(sel);
 }
 
 std::string joinArguments(int argc, char** argv) {
@@ -84,6 +87,9 @@ int main(int argc, char** argv) {
   addCommon(cPower, common);
   cPower->add_option("--gammadot-ref", powerLaw.reference, "gammaDotRef [1/s]: K is eta there")
       ->capture_default_str()->check(CLI::PositiveNumber);
+  cPower->add_option("--flow-rule-variable", powerLaw.flowRuleVariable,
+                     "law written to flowRule: gammadot or I (default: gammadot for rheometer data, I for cells)")
+      ->check(CLI::IsMember({"gammadot", "I"}));
 
   auto* cPiece = app.add_subcommand("piecewise", "piecewise power law with fitted break points (regimes of dry sand)");
   addCommon(cPiece, common);

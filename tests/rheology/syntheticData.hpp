@@ -8,6 +8,7 @@
 
 #include "rheology/cellTable.hpp"
 #include "rheology/muOfI.hpp"
+#include "rheology/muTable.hpp"
 
 namespace wetgran::rheology::fixtures {
 
@@ -59,6 +60,14 @@ inline CellTable muICells(const MuILaw& law, std::size_t n, double noise, unsign
   run.particleDensity = law.rhoP;
   t.runs.push_back(run);
   return t;
+}
+
+// Table options with only the grid size set.
+inline MuTableOptions grid(std::size_t iBins, std::size_t pBins) {
+  MuTableOptions o;
+  o.iBins = iBins;
+  o.pBins = pBins;
+  return o;
 }
 
 }  // namespace wetgran::rheology::fixtures

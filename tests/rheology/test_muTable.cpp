@@ -10,11 +10,13 @@
 
 using namespace wetgran::rheology;
 
+using fixtures::grid;
+
 TEST(MuTable, BinMeansFollowTheLaw) {
   fixtures::MuILaw law;
   law.c = 0.0;  // then mu = |tau|/p = mu(I) exactly, whatever p
   const FlowPoints pts = allCells(fixtures::muICells(law, 6000, 0.0, 61, 1e-3, 0.5, 50.0, 800.0));
-  const MuTable t = binMuTable(pts, {12, 3});
+  const MuTable t = binMuTable(pts, grid(12, 3));
   ASSERT_EQ(t.I.size(), 12u);
   ASSERT_EQ(t.p.size(), 3u);
   for (Eigen::Index a = 0; a < t.mu.rows(); ++a) {
@@ -41,7 +43,7 @@ TEST(MuTable, SparseBinsAreFilledAlongTheRow) {
       pts.series.push_back(0);
     }
   }
-  const MuTable t = binMuTable(pts, {4, 1});
+  const MuTable t = binMuTable(pts, grid(4, 1));
   ASSERT_EQ(t.mu.rows(), 1);
   EXPECT_FALSE(t.filled(0, 0));
   EXPECT_TRUE(t.filled(0, 1));
@@ -54,8 +56,8 @@ TEST(MuTable, SparseBinsAreFilledAlongTheRow) {
 
 TEST(MuTable, BadOptionsAndInput) {
   const FlowPoints pts = allCells(fixtures::muICells({}, 50, 0.0, 62));
-  EXPECT_THROW(binMuTable(pts, {1, 3}), std::invalid_argument);
-  MuTableOptions crowded{4, 2};
+  EXPECT_THROW(binMuTable(pts, grid(1, 3)), std::invalid_argument);
+  MuTableOptions crowded = grid(4, 2);
   crowded.minCount = 1000;
   EXPECT_THROW(binMuTable(pts, crowded), std::invalid_argument);
   FlowPoints bad = pts;

@@ -116,7 +116,8 @@ TEST(RheometerCsv, MalformedRowsNameTheirLine) {
   EXPECT_TRUE(contains(e, "r2.csv:2")) << e;
   EXPECT_TRUE(contains(e, "'abc' is not a number")) << e;
   e = errorOf(dir.write("r3.csv", "gammadot_g[1/s],tau_g[Pa],p_e[Pa]\n1,2,-3\n"));
-  EXPECT_TRUE(contains(e, "external pressure must be > 0")) << e;
+  EXPECT_TRUE(contains(e, "external pressure must be >= 0")) << e;
+  EXPECT_EQ(errorOf(dir.write("r3b.csv", "gammadot_g[1/s],tau_g[Pa],p_e[Pa]\n1,2,0\n")), "");  // no load: allowed
   e = errorOf(dir.write("r4.csv", "gammadot_g[1/s],tau_g[Pa],p_e[Pa]\nnan,2,3\n"));
   EXPECT_TRUE(contains(e, "not finite")) << e;
   e = errorOf(dir.write("r5.csv", "gammadot_g[1/s],tau_g[Pa],p_e[Pa]\n0,2,3\n"));

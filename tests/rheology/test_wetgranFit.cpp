@@ -58,6 +58,7 @@ TEST(WetgranFit, MuIFromFieldsFile) {
   EXPECT_NEAR(std::stod(m.entries.at("muS")[0]), 0.38, 0.02 * 0.38);
   EXPECT_NEAR(std::stod(m.entries.at("dP").back()), 2e-3, 1e-12);
   EXPECT_NEAR(std::stod(m.entries.at("rhoP").back()), 2000.0, 1e-9);
+  EXPECT_EQ(m.entries.at("strainRateFactor"), std::vector<std::string>{"0.5"});  // DEM cells
   const auto j = nlohmann::json::parse(slurp(out / "flowRule.json"));
   EXPECT_EQ(j["fits"][0]["law"], "muI");
   EXPECT_EQ(j["fits"][0]["points"], 799);
@@ -98,6 +99,8 @@ TEST(WetgranFit, PowerLawPerPressureLevelFromShippedExample) {
   const auto& g = *root->dicts.at("granularPowerLawCoeffs");
   EXPECT_NEAR(std::stod(g.entries.at("K").back()), 2603.0, 0.03 * 2603.0);
   EXPECT_NEAR(std::stod(g.entries.at("alpha")[0]), 1.10, 0.03 * 1.10);
+  EXPECT_EQ(g.entries.count("strainRateFactor"), 0u);  // rheometer data: OpenFOAM's own strain rate
+  EXPECT_EQ(g.entries.count("variable"), 0u);
 }
 
 TEST(WetgranFit, PiecewiseOnRheometerData) {

@@ -17,6 +17,8 @@
 #include "tempFolder.hpp"
 
 using namespace wetgran::rheology;
+
+using fixtures::grid;
 using fixtures::FoamDict;
 
 namespace {
@@ -34,6 +36,24 @@ void expectDimensioned(const FoamDict& d, const std::string& key, const std::str
   EXPECT_NEAR(std::stod(t[10]), value, 1e-5 * std::abs(value)) << key;
 }
 
+MuICoeffs muICoeffs(double muS, double mu2, double I0, double c, double dP, double rhoP) {
+  MuICoeffs m;
+  m.muS = muS;
+  m.mu2 = mu2;
+  m.I0 = I0;
+  m.c = c;
+  m.dP = dP;
+  m.rhoP = rhoP;
+  return m;
+}
+
+GranularPowerLawCoeffs powerLawCoeffs(double K, double alpha) {
+  GranularPowerLawCoeffs g;
+  g.K = K;
+  g.alpha = alpha;
+  return g;
+}
+
 void expectPlain(const FoamDict& d, const std::string& key, double value) {
   ASSERT_TRUE(d.entries.count(key)) << key;
   ASSERT_EQ(d.entries.at(key).size(), 1u) << key << " must be a plain number";
@@ -42,8 +62,8 @@ void expectPlain(const FoamDict& d, const std::string& key, double value) {
 }  // namespace
 
 TEST(FlowRuleDictionary, ExactKeysAndDimensionSets) {
-  const MuICoeffs mu{0.38, 0.64, 0.28, 5.0, 1.8e-4, 2650.0, nullptr};
-  const GranularPowerLawCoeffs pl{2084.0, 0.90, 1.0, nullptr};
+  const MuICoeffs mu = muICoeffs(0.38, 0.64, 0.28, 5.0, 1.8e-4, 2650.0);
+  const GranularPowerLawCoeffs pl = powerLawCoeffs(2084.0, 0.90);
   const auto root = fixtures::parseFoamDictionary(flowRuleDictionary(mu, pl, "test\nsecond line"));
   EXPECT_EQ(keysOf(*root), (std::set<std::string>{"FoamFile", "muICoeffs", "granularPowerLawCoeffs"}));
   const FoamDict& header = *root->dicts.at("FoamFile");
@@ -69,15 +89,39 @@ TEST(FlowRuleDictionary, ExactKeysAndDimensionSets) {
 
 TEST(FlowRuleDictionary, OnlyTheFittedBlock) {
   const auto root = fixtures::parseFoamDictionary(
-      flowRuleDictionary(std::nullopt, GranularPowerLawCoeffs{1807.0, 1.11, 1.0, nullptr}, ""));
+      flowRuleDictionary(std::nullopt, powerLawCoeffs(1807.0, 1.11), ""));
   EXPECT_EQ(keysOf(*root), (std::set<std::string>{"FoamFile", "granularPowerLawCoeffs"}));
+}
+
+TEST(FlowRuleDictionary, DemRulesCarryTheStrainRateFactorAndTheIForm) {
+  // Fitted to DEM cells: strainRateFactor 0.5 (Eq. 16 has the 1/2), and the power law
+  // in I with IRef, dP, rhoP (the keys foam_solver's granularPowerLaw reads with `variable I`).
+  MuICoeffs m = muICoeffs(0.38, 0.64, 0.28, 5.0, 2e-3, 2000.0);
+  m.strainRateFactor = 0.5;
+  GranularPowerLawCoeffs g = powerLawCoeffs(0.3, 1.0);
+  g.inI = true;
+  g.dP = 2e-3;
+  g.rhoP = 2000.0;
+  g.strainRateFactor = 0.5;
+  const auto root = fixtures::parseFoamDictionary(flowRuleDictionary(m, g, ""));
+  const FoamDict& mu = *root->dicts.at("muICoeffs");
+  EXPECT_EQ(keysOf(mu), (std::set<std::string>{"muS", "mu2", "I0", "c", "dP", "rhoP", "strainRateFactor"}));
+  expectPlain(mu, "strainRateFactor", 0.5);
+  const FoamDict& pl = *root->dicts.at("granularPowerLawCoeffs");
+  EXPECT_EQ(keysOf(pl), (std::set<std::string>{"variable", "K", "alpha", "IRef", "dP", "rhoP", "strainRateFactor"}));
+  EXPECT_EQ(pl.entries.at("variable"), std::vector<std::string>{"I"});
+  expectDimensioned(pl, "K", "1 -1 -1 0 0 0 0", 0.3);
+  expectPlain(pl, "IRef", 1.0);
+  expectDimensioned(pl, "dP", "0 1 0 0 0 0 0", 2e-3);
+  expectDimensioned(pl, "rhoP", "1 -3 0 0 0 0 0", 2000.0);
 }
 
 TEST(FlowRuleDictionary, StandardErrorsAreCommentsOnly) {
   const CellTable t = fixtures::muICells({}, 300, 0.01, 51);
   const FitResult f = fitMuI(t.I, t.p, t.tau);
-  const std::string text = flowRuleDictionary(
-      MuICoeffs{f.value("muS"), f.value("mu2"), f.value("I0"), f.value("c"), 2e-3, 2000.0, &f}, std::nullopt, "");
+  MuICoeffs m = muICoeffs(f.value("muS"), f.value("mu2"), f.value("I0"), f.value("c"), 2e-3, 2000.0);
+  m.fit = &f;
+  const std::string text = flowRuleDictionary(m, std::nullopt, "");
   EXPECT_NE(text.find("+-"), std::string::npos);
   const auto root = fixtures::parseFoamDictionary(text);
   expectPlain(*root->dicts.at("muICoeffs"), "muS", f.value("muS"));
@@ -86,7 +130,7 @@ TEST(FlowRuleDictionary, StandardErrorsAreCommentsOnly) {
 TEST(MuTableDictionary, ListsHaveTheRightShape) {
   const CellTable t = fixtures::muICells({}, 3000, 0.01, 52, 1e-3, 0.5, 50.0, 800.0);
   const FlowPoints pts = allCells(t);
-  const MuTable table = binMuTable(pts, {8, 4});
+  const MuTable table = binMuTable(pts, grid(8, 4));
   const auto root = fixtures::parseFoamDictionary(muTableDictionary(table, "x"));
   EXPECT_EQ(keysOf(*root), (std::set<std::string>{"FoamFile", "I", "p", "mu"}));
   const auto I = fixtures::foamList(root->entries.at("I"));
