@@ -77,7 +77,9 @@ EOF
   trap 'rm -rf "$tmp"' EXIT
   (cd "$tmp" && apt-get source --download-only -qq "openfoam=${version%+b*}" 2>/dev/null ||
                 apt-get source --download-only -qq openfoam)
-  tarball=$(ls "$tmp"/openfoam_*.orig.tar.* | head -n1)
+  tarballs=("$tmp"/openfoam_*.orig.tar.*)
+  tarball=${tarballs[0]}
+  [ -f "$tarball" ] || { echo "setup-openfoam.sh: apt-get source fetched no orig tarball" >&2; exit 1; }
   top=$(tar tjf "$tarball" | awk -F/ 'NR == 1 { print $1 }')
   echo "setup-openfoam.sh: unpacking wmake/ and ${needed[*]} of $(basename "$tarball")"
   rm -rf "$src" "$cache/$top"
@@ -91,6 +93,8 @@ fi
 # lnInclude: flat folders of links to every header of a library, as wmake builds them.
 export WM_PROJECT_DIR="$src" WM_DIR="$src/wmake"
 for d in "${needed[@]}"; do
-  (cd "$src/$d" && "$WM_DIR/wmakeLnInclude" -u . >/dev/null 2>&1)
+  (cd "$src/$d" && "$WM_DIR/wmakeLnInclude" -u . >/dev/null 2>&1) ||
+    { echo "setup-openfoam.sh: wmakeLnInclude failed in $src/$d (remove $cache to fetch it again)" >&2
+      exit 1; }
 done
 echo "setup-openfoam.sh: OpenFOAM $version, headers in $src"
