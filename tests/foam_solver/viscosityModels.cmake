@@ -42,3 +42,15 @@ add_test(NAME couetteViscometer.parallelTorque
                  ${CMAKE_CURRENT_BINARY_DIR}/couette/parallel)
 set_tests_properties(couetteViscometer.parallelTorque PROPERTIES
     SKIP_RETURN_CODE 77 TIMEOUT 900 ENVIRONMENT "${_couette_env}" LABELS "foam;case" RUN_SERIAL TRUE)
+
+# Allsweep + wetgran-fit end to end: a power-law fluid's flow curve fitted back.
+if(TARGET wetgran-fit)
+  set(_wetgran_fit $<TARGET_FILE:wetgran-fit>)
+else()
+  set(_wetgran_fit "")
+endif()
+add_test(NAME couetteViscometer.sweepFit
+         COMMAND ${CMAKE_CURRENT_LIST_DIR}/couetteSweepFit.sh ${_couette_case}
+                 ${CMAKE_CURRENT_BINARY_DIR}/couette/sweepFit "${_wetgran_fit}")
+set_tests_properties(couetteViscometer.sweepFit PROPERTIES
+    SKIP_RETURN_CODE 77 TIMEOUT 300 ENVIRONMENT "${_couette_env}" LABELS "foam;case")
