@@ -73,27 +73,30 @@ TEST(Determinism, SameRunTwiceOnTwoThreadsIsIdentical) {
 }
 
 TEST(Determinism, ResumeContinuesBitForBit) {
-  // One uninterrupted run, captured at an arbitrary step of the fill and again in the
-  // shear phase; runs restored from those states must meet it bit for bit.
-  RunConfig c = smallCell();
-  c.protocol.fill = FillMethod::lattice;
-  c.protocol.maxSettleTime = 0.003;
+  // Two threads, interrupted at an arbitrary step (not a list rebuild) of the fill.
+  const RunConfig c = smallCell();
   Simulation whole(c);
   runSteps(whole, 777);
   const SimulationState early = whole.captureState();
   runSteps(whole, 1500 - 777);
-  const SimulationState atCheck = whole.captureState();
+  Simulation resumed(c, early);
+  EXPECT_EQ(resumed.step(), 777);
+  runSteps(resumed, 1500 - 777);
+  expectIdentical(whole.captureState(), resumed.captureState());
+}
+
+TEST(Determinism, ResumeInTheShearPhaseContinuesBitForBit) {
+  // One thread (cheaper), interrupted while the walls turn.
+  RunConfig c = smallCell();
+  c.threads = 1;
+  c.protocol.fill = FillMethod::lattice;
+  c.protocol.maxSettleTime = 0.003;
+  Simulation whole(c);
   while (whole.phase() != Phase::shear) whole.advance(1000000);
   runSteps(whole, 137);
   const SimulationState shearing = whole.captureState();
   EXPECT_GT(shearing.wallAngle, 0.0);
   runSteps(whole, 300 - 137);
-  {
-    Simulation resumed(c, early);
-    EXPECT_EQ(resumed.step(), 777);
-    runSteps(resumed, 1500 - 777);
-    expectIdentical(atCheck, resumed.captureState());
-  }
   Simulation resumed(c, shearing);
   EXPECT_EQ(resumed.phase(), Phase::shear);
   runSteps(resumed, 300 - 137);
