@@ -2,6 +2,15 @@
 
 # dem/io and dem/config (owner: io helper)
 wetgran_add_test(test_io_snapshot SOURCES test_io_snapshot.cpp LIBS wetgran_dem)
+wetgran_add_test(test_config SOURCES test_config.cpp LIBS wetgran_dem)
+wetgran_add_test(test_checkpoint SOURCES test_checkpoint.cpp LIBS wetgran_dem)
+wetgran_add_test(test_io_files SOURCES test_io_files.cpp LIBS wetgran_dem)
+wetgran_add_test(test_config_presets SOURCES test_config_presets.cpp LIBS wetgran_dem)
+wetgran_add_test(test_io_schedule SOURCES test_io_schedule.cpp LIBS wetgran_dem_app)
+wetgran_add_test(test_checkpoint_resume SOURCES test_checkpoint_resume.cpp LIBS wetgran_dem_app)
+# The kill -9 test runs the real command in a child process.
+add_dependencies(test_checkpoint_resume wetgran-dem)
+target_compile_definitions(test_checkpoint_resume PRIVATE WETGRAN_DEM_EXE="$<TARGET_FILE:wetgran-dem>")
 
 # physics of the engine (owner: engine helper)
 wetgran_add_test(test_collision SOURCES test_collision.cpp LIBS wetgran_dem)
