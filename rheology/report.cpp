@@ -166,6 +166,10 @@ void writeReport(const std::filesystem::path& folder, const Report& r) {
   s << "# " << r.title << "\n\nWritten by wetgran-fit " << wetgranVersion() << ".\n\n"
     << "Command: `" << r.commandLine << "`\n\nInputs:\n\n";
   for (const auto& in : r.inputs) s << "- `" << in << "`\n";
+  if (!r.warnings.empty()) {
+    s << "\n## Warnings\n\n";
+    for (const auto& w : r.warnings) s << "- " << w << "\n";
+  }
   s << "\n## Point selection\n\n```\n" << r.selection << "\n```\n\n## Fits\n\n";
   for (const auto& f : r.fits) s << fitMarkdown(f);
   if (r.fits.empty()) s << "(no fit: see the table files)\n\n";

@@ -135,6 +135,30 @@ nlohmann::json document(const CommonOptions& o, const Inputs& in) {
   return j;
 }
 
+// The ranges foam_solver's models accept (docs/file-formats.md): a fit outside them is
+// reported (stderr and report), and the flowRule is still written, so that the user
+// sees the numbers; the case would stop at start-up naming the key.
+std::vector<std::string> rangeWarnings(const FitResult& f) {
+  std::vector<std::string> w;
+  const auto has = [&](const char* name) {
+    for (const auto& p : f.parameters) if (p.name == name) return true;
+    return false;
+  };
+  const auto note = f.note.empty() ? std::string() : " (" + f.note + ")";
+  if (has("c") && f.value("c") < 0.0) {
+    w.push_back(f.law + note + ": fitted cohesion c = " + std::to_string(f.value("c")) +
+                " Pa < 0 is unphysical and the muI model refuses it; refit with --fix-cohesion 0");
+  }
+  if (has("muS") && (f.value("muS") < 0.0 || f.value("mu2") < f.value("muS"))) {
+    w.push_back(f.law + note + ": muS >= 0 and mu2 >= muS do not hold; the data may not span enough I");
+  }
+  if (has("muM") && f.value("muM") < 0.0) w.push_back(f.law + note + ": fitted muM < 0");
+  if ((f.law == "powerLaw" || f.law == "powerLawI") && f.value("alpha") < 0.0) {
+    w.push_back(f.law + note + ": alpha < 0 (shear thickening), outside the paper's laws");
+  }
+  return w;
+}
+
 void finish(const CommonOptions& o, const Inputs& in, Report report, const nlohmann::json& json,
             const std::string& jsonName) {
   writeFileAtomically(o.output / jsonName, json.dump(2) + "\n");
@@ -142,6 +166,12 @@ void finish(const CommonOptions& o, const Inputs& in, Report report, const nlohm
   report.inputs = in.files;
   report.selection = in.selection;
   report.outputs.push_back(jsonName);
+  for (const auto& f : report.fits) {
+    for (const auto& w : rangeWarnings(f)) {
+      std::cerr << "wetgran-fit: warning: " << w << "\n";
+      report.warnings.push_back(w);
+    }
+  }
   writeReport(o.output, report);
   std::cout << in.selection << "\n";
   for (const auto& f : report.fits) std::cout << "\n" << fitMarkdown(f);
@@ -166,6 +196,20 @@ double need(const std::optional<double>& v, const char* what, const char* option
 std::optional<double> strainRateFactor(const CommonOptions& o, const Inputs& in) {
   if (in.rheometer) return std::nullopt;
   return o.cellsStrainRateFactor;
+}
+
+MuICoeffs muICoeffs(const CommonOptions& o, const Inputs& in, double muS, double mu2, double I0, double c,
+                    const FitResult* fit) {
+  MuICoeffs m;
+  m.muS = muS;
+  m.mu2 = mu2;
+  m.I0 = I0;
+  m.c = c;
+  m.dP = need(in.diameter, "particle diameter", "--particle-diameter");
+  m.rhoP = need(in.density, "particle density", "--density");
+  m.fit = fit;
+  m.strainRateFactor = strainRateFactor(o, in);
+  return m;
 }
 
 // The points of pressure level g (rheometer data) or all points (cells: one group).
@@ -195,15 +239,7 @@ void runMuI(const CommonOptions& o, const MuIOptions& m) {
   }
   opt.residual = m.residual == "mu" ? MuIResidual::kFrictionCoefficient : MuIResidual::kShearStress;
   const FitResult fit = fitMuI(in.points.I, in.points.p, in.points.tau, opt);
-  MuICoeffs coeffs;
-  coeffs.muS = fit.value("muS");
-  coeffs.mu2 = fit.value("mu2");
-  coeffs.I0 = fit.value("I0");
-  coeffs.c = fit.value("c");
-  coeffs.dP = need(in.diameter, "particle diameter", "--particle-diameter");
-  coeffs.rhoP = need(in.density, "particle density", "--density");
-  coeffs.fit = &fit;
-  coeffs.strainRateFactor = strainRateFactor(o, in);
+  const MuICoeffs coeffs = muICoeffs(o, in, fit.value("muS"), fit.value("mu2"), fit.value("I0"), fit.value("c"), &fit);
   writeFileAtomically(o.output / "flowRule", flowRuleDictionary(coeffs, std::nullopt, provenance(o, in)));
   nlohmann::json j = document(o, in);
   j["fits"].push_back(fitToJson(fit));
@@ -232,13 +268,7 @@ void runFriction(const CommonOptions& o, const FrictionOptions& f) {
   // |tau| = mu_m p + c is mu(I) with muS = mu2 = mu_m (I0 then plays no part), so the
   // muI model runs it unchanged; written only where d_P and rho_P are known.
   if (in.diameter && in.density) {
-    MuICoeffs coeffs;
-    coeffs.muS = coeffs.mu2 = fit.value("muM");
-    coeffs.I0 = 1.0;
-    coeffs.c = fit.value("c");
-    coeffs.dP = *in.diameter;
-    coeffs.rhoP = *in.density;
-    coeffs.strainRateFactor = strainRateFactor(o, in);
+    const MuICoeffs coeffs = muICoeffs(o, in, fit.value("muM"), fit.value("muM"), 1.0, fit.value("c"), nullptr);
     std::string text = provenance(o, in) +
                        "\nconstant friction |tau| = muM p + c written as mu(I) with muS = mu2 = muM "
                        "(I0 has no effect); muM = " + std::to_string(fit.value("muM")) + " +- " +

@@ -68,6 +68,24 @@ TEST(WetgranFit, MuIFromFieldsFile) {
   EXPECT_NE(slurp(out / "mu_I.svg").find("<svg"), std::string::npos);
 }
 
+TEST(WetgranFit, SeveralRunsAndAnUnphysicalCohesion) {
+  TempFolder dir;
+  fixtures::MuILaw law;
+  law.c = -3.0;  // tension-like offset: the fit finds it, and the command warns
+  fixtures::writeCellTableHdf5(dir.path() / "a.h5", fixtures::muICells(law, 300, 0.01, 74));
+  fixtures::writeCellTableHdf5(dir.path() / "b.h5", fixtures::muICells(law, 200, 0.01, 75));
+  const auto out = dir.path() / "out";
+  const CommandRun r = wetgranFit("muI " + (dir.path() / "a.h5").string() + " " + (dir.path() / "b.h5").string() +
+                                      " --min-strain-rate-fraction 0 -o " + out.string(),
+                                  dir.path() / "log");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("500 of 500 cells selected"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("warning: muI: fitted cohesion c"), std::string::npos) << r.output;
+  const std::string report = slurp(out / "report.md");
+  EXPECT_NE(report.find("## Warnings"), std::string::npos);
+  EXPECT_NE(report.find("--fix-cohesion 0"), std::string::npos);
+}
+
 TEST(WetgranFit, FrictionAndTable) {
   TempFolder dir;
   fixtures::MuILaw law;
