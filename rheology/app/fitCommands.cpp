@@ -192,6 +192,12 @@ double need(const std::optional<double>& v, const char* what, const char* option
   return *v;
 }
 
+std::string shortNumber(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
 // strainRateFactor of the written flow rule: 0.5 for DEM cells, none for rheometer data.
 std::optional<double> strainRateFactor(const CommonOptions& o, const Inputs& in) {
   if (in.rheometer) return std::nullopt;
@@ -376,7 +382,7 @@ void runTable(const CommonOptions& o, const MuTableOptions& t) {
   writeFileAtomically(o.output / "muTable",
                       muTableDictionary(table, provenance(o, in) +
                                                    "\nI and mu from DEM cells: set strainRateFactor " +
-                                                   std::to_string(o.cellsStrainRateFactor) +
+                                                   shortNumber(o.cellsStrainRateFactor) +
                                                    " in granularTableCoeffs (paper Eq. 16 has the 1/2)"));
   nlohmann::json j = document(o, in);
   j["muTable"] = muTableToJson(table);
