@@ -167,11 +167,9 @@ void finish(const CommonOptions& o, const Inputs& in, Report report, const nlohm
   report.selection = in.selection;
   report.outputs.push_back(jsonName);
   for (const auto& f : report.fits) {
-    for (const auto& w : rangeWarnings(f)) {
-      std::cerr << "wetgran-fit: warning: " << w << "\n";
-      report.warnings.push_back(w);
-    }
+    for (const auto& w : rangeWarnings(f)) report.warnings.push_back(w);
   }
+  for (const auto& w : report.warnings) std::cerr << "wetgran-fit: warning: " << w << "\n";
   writeReport(o.output, report);
   std::cout << in.selection << "\n";
   for (const auto& f : report.fits) std::cout << "\n" << fitMarkdown(f);
@@ -283,6 +281,9 @@ void runFriction(const CommonOptions& o, const FrictionOptions& f) {
     j["flowRule"]["muICoeffs"] = {{"muS", coeffs.muS}, {"mu2", coeffs.mu2}, {"I0", coeffs.I0},
                                   {"c", coeffs.c}, {"dP", coeffs.dP}, {"rhoP", coeffs.rhoP}};
     r.outputs.push_back("flowRule");
+  } else {
+    r.warnings.push_back("flowRule not written: the grain diameter and density for I are unknown "
+                         "(no /metadata in the inputs); give --particle-diameter and --density");
   }
   finish(o, in, r, j, "flowRule.json");
 }

@@ -101,6 +101,13 @@ TEST(WetgranFit, FrictionAndTable) {
                  dir.path() / "log");
   ASSERT_EQ(r.status, 0) << r.output;
   const auto table = fixtures::parseFoamDictionary(slurp(dir.path() / "tb" / "muTable"));
+  // Without /metadata the friction line is fitted but no flowRule can be written: said so.
+  fixtures::writeCellTableHdf5(dir.path() / "nometa.h5", fixtures::muICells(law, 100, 0.01, 76), {"", "", false});
+  r = wetgranFit("friction " + (dir.path() / "nometa.h5").string() + " -o " + (dir.path() / "fr2").string(), dir.path() / "log");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("flowRule not written"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "fr2" / "flowRule"));
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "fr2" / "flowRule.json"));
   EXPECT_EQ(fixtures::foamList(table->entries.at("I")).size(), 6u);
   EXPECT_TRUE(std::filesystem::exists(dir.path() / "tb" / "muTable.json"));
 }
