@@ -249,6 +249,7 @@ void runMuI(const CommonOptions& o, const MuIOptions& m) {
   j["fits"].push_back(fitToJson(fit));
   j["flowRule"]["muICoeffs"] = {{"muS", coeffs.muS}, {"mu2", coeffs.mu2}, {"I0", coeffs.I0},
                                 {"c", coeffs.c}, {"dP", coeffs.dP}, {"rhoP", coeffs.rhoP}};
+    if (coeffs.strainRateFactor) j["flowRule"]["muICoeffs"]["strainRateFactor"] = *coeffs.strainRateFactor;
   Report r;
   r.title = "mu(I) flow rule with cohesion";
   r.fits = {fit};
@@ -280,6 +281,7 @@ void runFriction(const CommonOptions& o, const FrictionOptions& f) {
     writeFileAtomically(o.output / "flowRule", flowRuleDictionary(coeffs, std::nullopt, text));
     j["flowRule"]["muICoeffs"] = {{"muS", coeffs.muS}, {"mu2", coeffs.mu2}, {"I0", coeffs.I0},
                                   {"c", coeffs.c}, {"dP", coeffs.dP}, {"rhoP", coeffs.rhoP}};
+    if (coeffs.strainRateFactor) j["flowRule"]["muICoeffs"]["strainRateFactor"] = *coeffs.strainRateFactor;
     r.outputs.push_back("flowRule");
   } else {
     r.warnings.push_back("flowRule not written: the grain diameter and density for I are unknown "
