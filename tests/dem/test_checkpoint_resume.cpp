@@ -1,8 +1,9 @@
 // Checkpoint and resume give an identical trajectory: a small split-bottom run
 // interrupted twice (once while settling, once while shearing) and resumed ends in
 // exactly the state, bit for bit, of the same run done in one go, and writes the same
-// snapshots. A run killed with SIGKILL while it writes checkpoints as fast as it can
-// always leaves a readable checkpoint, and resuming from it still ends identically.
+// snapshots and on-line averaged fields. A run killed with SIGKILL while it writes
+// checkpoints as fast as it can always leaves a readable checkpoint, and resuming from
+// it still ends identically.
 #include <gtest/gtest.h>
 
 #include "tests/dem/test_io_folder.hpp"
@@ -55,6 +56,11 @@ snapshot_start_s = 0.01
 snapshot_interval_s = 0.01
 vtk_interval_s = 0.02
 progress_interval_steps = 100000
+[averaging]
+online = true
+start_s = 0.01
+end_s = 0.04
+interval_s = 0.01
 )";
 }
 
@@ -106,6 +112,17 @@ void expectSameSnapshots(const fs::path& a, const fs::path& b) {
   }
 }
 
+// The step at which `phase` ended, from the line "<phase> ended at step N" of run.log.
+std::int64_t phaseEndStep(const fs::path& run, const std::string& phase) {
+  std::ifstream log(run / "run.log");
+  const std::string key = phase + " ended at step ";
+  for (std::string line; std::getline(log, line);) {
+    if (line.rfind(key, 0) == 0) return std::stoll(line.substr(key.size()));
+  }
+  ADD_FAILURE() << "no '" << key << "' in " << (run / "run.log");
+  return 0;
+}
+
 void resumeGivesTheSameTrajectory(int threads) {
   const fs::path root = freshFolder("threads" + std::to_string(threads));
   const RunConfig config = configFromText(smallRun(threads), "resume_test.toml");
@@ -115,12 +132,17 @@ void resumeGivesTheSameTrajectory(int threads) {
 
   ASSERT_EQ(app::startRun(config, (root / "whole").string(), quiet), app::RunOutcome::finished);
 
+  // Where the phases ended in the uninterrupted run (its run.log), to stop mid-settle
+  // and mid-shear at steps that are no multiple of anything.
+  const std::int64_t settleEnd = phaseEndStep(root / "whole", "settle");
+  const std::int64_t shearEnd = phaseEndStep(root / "whole", "shear");
+  const std::int64_t firstStop = (phaseEndStep(root / "whole", "fill") + settleEnd) / 2 + 7;
   app::DriverOptions stopWhileSettling = quiet;
-  stopWhileSettling.stopAfterSteps = 6007;
+  stopWhileSettling.stopAfterSteps = firstStop;
   ASSERT_EQ(app::startRun(config, (root / "pieces").string(), stopWhileSettling), app::RunOutcome::stopped);
   EXPECT_EQ(io::readCheckpoint((root / "pieces" / "checkpoint.h5").string()).state.phase, Phase::settle);
   app::DriverOptions stopWhileShearing = quiet;
-  stopWhileShearing.stopAfterSteps = 4501;
+  stopWhileShearing.stopAfterSteps = (settleEnd + shearEnd) / 2 + 3 - firstStop;
   ASSERT_EQ(app::resumeRun((root / "pieces").string(), stopWhileShearing), app::RunOutcome::stopped);
   EXPECT_EQ(io::readCheckpoint((root / "pieces" / "checkpoint.h5").string()).state.phase, Phase::shear);
   ASSERT_EQ(app::resumeRun((root / "pieces").string(), quiet), app::RunOutcome::finished);
@@ -131,6 +153,13 @@ void resumeGivesTheSameTrajectory(int threads) {
   EXPECT_EQ(whole.configText, pieces.configText);
   expectSameState(whole.state, pieces.state);
   expectSameSnapshots(root / "whole", root / "pieces");
+  // The on-line average survives the interruptions (resume re-reads the snapshots).
+  std::ifstream wholeCells(root / "whole" / "cells.csv"), piecesCells(root / "pieces" / "cells.csv");
+  std::stringstream a, b;
+  a << wholeCells.rdbuf();
+  b << piecesCells.rdbuf();
+  EXPECT_FALSE(a.str().empty());
+  EXPECT_EQ(a.str(), b.str());
   fs::remove_all(root);
 }
 
