@@ -8,6 +8,7 @@ add_library(wetgran_bench STATIC
   peerBenchmark.cpp
   peerInput.cpp
   peerSlab.cpp
+  presetBenchmark.cpp
   slabSettle.cpp)
 target_link_libraries(wetgran_bench PUBLIC wetgran_dem)
 # The instruction set the benchmark reports is the one its own translation units were

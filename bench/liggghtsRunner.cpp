@@ -60,6 +60,14 @@ double treeCpuSeconds(pid_t pid) {
 
 }  // namespace
 
+bool passiveWaiting() {
+  const char* policy = std::getenv("OMP_WAIT_POLICY");
+  if (!policy) return false;
+  std::string p(policy);
+  for (char& c : p) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return p == "passive";
+}
+
 std::optional<std::string> findExecutable(const std::string& name) {
   const char* path = std::getenv("PATH");
   if (!path) return std::nullopt;
@@ -120,6 +128,9 @@ LiggghtsLog runLiggghts(const LiggghtsJob& job) {
     if (!mpirun) throw std::runtime_error("mpirun is not on PATH (needed for 2 processes)");
     // Open MPI refuses to run as root without the flag; it is harmless otherwise.
     args = {*mpirun, "--allow-run-as-root", "-np", std::to_string(job.processes)};
+    // With OMP_WAIT_POLICY=passive wetgran's idle threads sleep instead of spinning; the
+    // MPI counterpart is to yield while waiting, so both codes are run alike.
+    if (passiveWaiting()) args.insert(args.end(), {"--mca", "mpi_yield_when_idle", "1"});
   }
   args.insert(args.end(), {*liggghts, "-in", job.input, "-log", job.logFile, "-echo", "none"});
   for (const auto& [name, value] : job.variables) args.insert(args.end(), {"-var", name, value});

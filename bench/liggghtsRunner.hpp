@@ -7,6 +7,10 @@
 
 namespace wetgran::bench {
 
+// OMP_WAIT_POLICY=passive is set: idle OpenMP threads sleep rather than spin (then
+// LIGGGHTS' MPI ranks are told to yield while idle, mpi_yield_when_idle).
+bool passiveWaiting();
+
 // Full path of an executable found on PATH, or nothing.
 std::optional<std::string> findExecutable(const std::string& name);
 

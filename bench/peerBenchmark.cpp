@@ -83,13 +83,13 @@ PeerBenchResult runPeerBenchmark(const PeerBenchOptions& o, std::ostream& progre
   fig.system = kSystem;
   fig.particles = n;
 
-  // Into the sheared state, untimed, with the most threads asked for.
+  // Into the sheared state, untimed, on one thread (robust on a shared machine).
   progress << "[bench] wetgran: " << n << " particles, " << o.npre << " untimed steps\n";
   const std::size_t rss0 = residentBytes();
   StartState start;
   {
     dem::DemSettings s = slab.settings;
-    s.threads = o.threads.back();
+    s.threads = 1;
     dem::DemSystem sys(s, std::move(slab.particles));
     sys.run(o.npre);
     fig.residentBytesPerParticle = double(residentBytes() - rss0) / double(n);

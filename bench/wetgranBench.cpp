@@ -4,12 +4,16 @@
 // What it measures and how to read it: docs/performance.md.
 #include <CLI/CLI.hpp>
 
+#include <cstdlib>
+#include <fstream>
 #include <iostream>
 #include <sstream>
 
 #include "bench/benchReport.hpp"
+#include "bench/liggghtsRunner.hpp"
 #include "bench/machine.hpp"
 #include "bench/peerBenchmark.hpp"
+#include "bench/presetBenchmark.hpp"
 #include "dem/core/version.hpp"
 
 using namespace wetgran::bench;
@@ -36,6 +40,9 @@ void printHeader(const std::vector<int>& threads) {
             << "  load average at start: " << loadAverage1min()
             << ". The machine may be shared: timings are medians of interleaved runs, and\n"
             << "  ratios are formed from runs of this one invocation only.\n"
+            << "  OpenMP wait policy: "
+            << (std::getenv("OMP_WAIT_POLICY") ? std::getenv("OMP_WAIT_POLICY") : "default (spin, then sleep)")
+            << (passiveWaiting() ? " (LIGGGHTS' mpirun: mpi_yield_when_idle 1)" : "") << "\n"
             << "  threads:";
   for (int t : threads) std::cout << " " << t;
   std::cout << " (wetgran: OpenMP threads; LIGGGHTS: MPI processes)\n\n";
@@ -48,7 +55,10 @@ int main(int argc, char** argv) {
   PeerBenchOptions peer;
   peer.peerDir = WETGRAN_SOURCE_DIR "/bench/peer";
   peer.workDir = WETGRAN_BINARY_DIR "/bench-work";
+  PresetBenchOptions preset;
+  preset.casesDir = WETGRAN_SOURCE_DIR "/cases/dem";
   std::string threadList = "1,2";
+  std::string presets = "quick,quarter";
   bool noLiggghts = false, noPeer = false;
   app.add_option("--peer-dir", peer.peerDir, "folder with the peer's in.settle and in.bench")
       ->capture_default_str();
@@ -66,11 +76,25 @@ int main(int argc, char** argv) {
   app.add_option("--threads", threadList, "comma-separated thread counts")->capture_default_str();
   app.add_flag("--no-liggghts", noLiggghts, "do not run LIGGGHTS even where it is installed");
   app.add_flag("--no-peer", noPeer, "skip the peer slab");
+  app.add_option("--presets", presets, "comma-separated presets of cases/dem/ ('' for none)")
+      ->capture_default_str();
+  app.add_option("--cases", preset.casesDir, "folder of the presets")->capture_default_str();
+  app.add_option("--preset-settle-s", preset.maxSettleTime,
+                 "cap on a preset's settle time [s] (the preset's own if shorter)")
+      ->check(CLI::Range(0.0, 100.0))->capture_default_str();
+  app.add_option("--preset-steps", preset.steps, "timed steps per preset run")
+      ->check(CLI::Range(1, 10000000))->capture_default_str();
+  app.add_option("--preset-shear-steps", preset.shearSteps,
+                 "untimed shear steps before the preset timings")
+      ->check(CLI::Range(0, 10000000))->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
   try {
     peer.threads = parseThreads(threadList);
     peer.withLiggghts = !noLiggghts;
+    preset.threads = peer.threads;
+    preset.reps = peer.reps;
+    preset.workDir = peer.workDir;
     printHeader(peer.threads);
 
     std::vector<ThroughputRow> rows;
@@ -86,6 +110,20 @@ int main(int argc, char** argv) {
                       std::to_string(peer.reps) + " runs per code and thread count");
       if (!r.liggghtsRan) notes.push_back(r.liggghtsNote);
     }
+    std::stringstream names(presets);
+    for (std::string name; std::getline(names, name, ',');) {
+      if (name.empty()) continue;
+      const std::string file = preset.casesDir + "/" + name + ".toml";
+      if (!std::ifstream(file)) {
+        notes.push_back(name + ": skipped, " + file + " does not exist");
+        continue;
+      }
+      const PresetBenchResult r = runPresetBenchmark(name, preset, std::cerr);
+      rows.insert(rows.end(), r.rows.begin(), r.rows.end());
+      figures.push_back(r.figures);
+      notes.push_back(name + ": " + r.note);
+    }
+
     std::cout << "particle-steps per second (all particles, glued ones included, as LIGGGHTS "
                  "counts them)\n";
     printThroughputTable(std::cout, rows);
