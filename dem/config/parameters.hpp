@@ -1,4 +1,3 @@
-// TEAM NOTE FOR HELPERS (the lead removes this line before landing): read /work/TEAM_RULES.md now — working rules, git rules (commit only your own paths with `git commit -- paths`), build folders, deadline 20:40 UTC.
 #pragma once
 // Everything a DEM run is configured by, as plain data with the paper's values as
 // defaults (Schwarze et al. 2013, section 3; ../shared/DESIGN.md). The TOML reader
