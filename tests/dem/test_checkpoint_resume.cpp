@@ -195,6 +195,27 @@ TEST(CheckpointResume, StartRefusesAFolderThatHoldsARun) {
 }
 
 #ifdef WETGRAN_DEM_EXE
+namespace {
+// Starts `wetgran-dem run CONFIG --out RUN` with its output going to `logFile`.
+pid_t spawnRun(const std::string& config, const std::string& run, const std::string& logFile) {
+  std::vector<std::string> args = {WETGRAN_DEM_EXE, "run", config, "--out", run};
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, logFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  pid_t child = 0;
+  const int status = posix_spawn(&child, argv[0], &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  return status == 0 ? child : -1;
+}
+
+void waitFor(const fs::path& file) {
+  for (int k = 0; k < 2000 && !fs::exists(file); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+}
+}  // namespace
+
 TEST(CheckpointResume, KillDashNineNeverLeavesACorruptCheckpoint) {
   const fs::path root = freshFolder("kill9");
   // Checkpoint after every chunk of steps, so that the kill lands inside a write often.
@@ -203,24 +224,15 @@ TEST(CheckpointResume, KillDashNineNeverLeavesACorruptCheckpoint) {
                "progress_interval_steps = 200\ncheckpoint_interval_wall_s = 1e-9");
   std::ofstream((root / "kill9.toml").string()) << text;
   const std::string run = (root / "run").string();
-  const std::string config = (root / "kill9.toml").string();
-  std::vector<std::string> args = {WETGRAN_DEM_EXE, "run", config, "--out", run};
-  std::vector<char*> argv;
-  for (std::string& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-  pid_t child = 0;
-  ASSERT_EQ(posix_spawn(&child, argv[0], &actions, nullptr, argv.data(), environ), 0);
+  const pid_t child = spawnRun((root / "kill9.toml").string(), run, (root / "out.txt").string());
+  ASSERT_GT(child, 0);
   // Wait until a few checkpoints have been written, then kill without warning.
   const fs::path checkpoint = fs::path(run) / "checkpoint.h5";
-  for (int k = 0; k < 400 && !fs::exists(checkpoint); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  waitFor(checkpoint);
   std::this_thread::sleep_for(std::chrono::milliseconds(150));
   ::kill(child, SIGKILL);
   int status = 0;
   ::waitpid(child, &status, 0);
-  posix_spawn_file_actions_destroy(&actions);
   ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it could be killed";
 
   const io::Checkpoint survivor = io::readCheckpoint(checkpoint.string());  // must not throw
@@ -234,6 +246,29 @@ TEST(CheckpointResume, KillDashNineNeverLeavesACorruptCheckpoint) {
             app::RunOutcome::finished);
   expectSameState(io::readCheckpoint((root / "whole" / "checkpoint.h5").string()).state,
                   io::readCheckpoint(checkpoint.string()).state);
+  fs::remove_all(root);
+}
+
+TEST(CheckpointResume, CtrlCWritesACheckpointAndSaysHowToResume) {
+  const fs::path root = freshFolder("sigint");
+  std::ofstream((root / "sigint.toml").string()) << smallRun(1);
+  const std::string run = (root / "run").string();
+  const std::string out = (root / "out.txt").string();
+  const pid_t child = spawnRun((root / "sigint.toml").string(), run, out);
+  ASSERT_GT(child, 0);
+  waitFor(fs::path(run) / "config.toml");  // written just before the loop starts
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  ::kill(child, SIGINT);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by the signal instead of stopping cleanly";
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  std::ifstream in(out);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("Continue with: wetgran-dem resume " + run), std::string::npos) << text;
+  const io::Checkpoint checkpoint = io::readCheckpoint((fs::path(run) / "checkpoint.h5").string());
+  EXPECT_GT(checkpoint.state.step, 0);
+  EXPECT_NE(checkpoint.state.phase, Phase::done);
   fs::remove_all(root);
 }
 #endif
