@@ -24,6 +24,7 @@ set_property(CACHE WETGRAN_OPENFOAM PROPERTY STRINGS AUTO ON OFF)
 add_compile_options(-Wall -Wextra -fno-math-errno)
 if(WETGRAN_NATIVE)
   add_compile_options(-march=native)
+  add_compile_definitions(WETGRAN_NATIVE_BUILD)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

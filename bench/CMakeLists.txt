@@ -12,10 +12,8 @@ add_library(wetgran_bench STATIC
   slabSettle.cpp)
 target_link_libraries(wetgran_bench PUBLIC wetgran_dem)
 # The instruction set the benchmark reports is the one its own translation units were
-# compiled for; the global compile options (CMakeLists.txt) give the library the same.
-if(WETGRAN_NATIVE)
-  target_compile_definitions(wetgran_bench PUBLIC WETGRAN_NATIVE_BUILD=1)
-endif()
+# compiled for; the global compile options (CMakeLists.txt, WETGRAN_NATIVE_BUILD) give
+# the library the same. The force kernel reports its own run-time choice.
 
 add_executable(wetgran-bench wetgranBench.cpp)
 target_link_libraries(wetgran-bench PRIVATE wetgran_bench CLI11::CLI11)

@@ -14,6 +14,7 @@
 #include "bench/machine.hpp"
 #include "bench/peerBenchmark.hpp"
 #include "bench/presetBenchmark.hpp"
+#include "dem/interaction/pairForceKernel.hpp"
 #include "dem/core/version.hpp"
 
 using namespace wetgran::bench;
@@ -37,6 +38,7 @@ void printHeader(const std::vector<int>& threads) {
             << "  build: " << compiledInstructionSet() << "; this CPU offers "
             << cpuInstructionSet() << " (" << cpuModel() << ", " << logicalCpus()
             << " logical CPUs)\n"
+            << "  pair-force kernel: " << wetgran::dem::pairKernelInstructionSet() << "\n"
             << "  load average at start: " << loadAverage1min()
             << ". The machine may be shared: timings are medians of interleaved runs, and\n"
             << "  ratios are formed from runs of this one invocation only.\n"

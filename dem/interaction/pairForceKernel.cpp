@@ -56,17 +56,17 @@ namespace {
 // fills them (indirect loads, scalar), the compute pass then runs on contiguous arrays
 // only, which vectorises on any x86-64 (SSE2) and widens with -march=native.
 struct PairScratch {
-  alignas(64) double dx[kPairBlock], dy[kPairBlock], dz[kPairBlock];
-  alignas(64) double dvx[kPairBlock], dvy[kPairBlock], dvz[kPairBlock];
-  alignas(64) double wix[kPairBlock], wiy[kPairBlock], wiz[kPairBlock];
-  alignas(64) double wjx[kPairBlock], wjy[kPairBlock], wjz[kPairBlock];
-  alignas(64) double ri[kPairBlock], rj[kPairBlock];
-  alignas(64) double cx[kPairBlock], cy[kPairBlock], cz[kPairBlock];
-  alignas(64) double br[kPairBlock];
+  alignas(64) double dx[kPairStride], dy[kPairStride], dz[kPairStride];
+  alignas(64) double dvx[kPairStride], dvy[kPairStride], dvz[kPairStride];
+  alignas(64) double wix[kPairStride], wiy[kPairStride], wiz[kPairStride];
+  alignas(64) double wjx[kPairStride], wjy[kPairStride], wjz[kPairStride];
+  alignas(64) double ri[kPairStride], rj[kPairStride];
+  alignas(64) double cx[kPairStride], cy[kPairStride], cz[kPairStride];
+  alignas(64) double br[kPairStride];
 };
 
 template <CapillaryLaw Law>
-void pairBlock(const PairLaw& law, const PairKernelInput& in, std::size_t k0, std::size_t k1,
+[[gnu::always_inline]] inline void pairBlock(const PairLaw& law, const PairKernelInput& in, std::size_t k0, std::size_t k1,
                PairBlockResult& out) {
   thread_local PairScratch scratch;
   PairScratch& b = scratch;
@@ -259,6 +259,15 @@ void pairBlock(const PairLaw& law, const PairKernelInput& in, std::size_t k0, st
 
 }  // namespace
 
+// The kernel is compiled once per instruction set and the CPU picks one at load time
+// (GCC function multi-versioning through ifunc): the default build runs on any x86-64
+// and still computes 4 or 8 pairs per instruction where AVX2 or AVX-512 is present.
+// pairBlock is inlined into each clone, so each gets its own vectorised loops.
+// A -march=native build (WETGRAN_NATIVE) needs no clones.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(WETGRAN_NATIVE_BUILD)
+#define WETGRAN_PAIR_KERNEL_CLONES 1
+__attribute__((target_clones("avx512f", "avx2", "default")))
+#endif
 void computePairBlock(const PairLaw& law, const PairKernelInput& in, std::size_t k0,
                       std::size_t k1, PairBlockResult& out) {
   switch (law.capillary) {
@@ -272,6 +281,20 @@ void computePairBlock(const PairLaw& law, const PairKernelInput& in, std::size_t
       pairBlock<CapillaryLaw::willettFull>(law, in, k0, k1, out);
       break;
   }
+}
+
+std::string pairKernelInstructionSet() {
+#if defined(WETGRAN_PAIR_KERNEL_CLONES)
+  // The same order as GCC's resolver: the widest set the CPU supports.
+  __builtin_cpu_init();
+  if (__builtin_cpu_supports("avx512f")) return "AVX-512F variant (chosen at run time)";
+  if (__builtin_cpu_supports("avx2")) return "AVX2 variant (chosen at run time)";
+  return "x86-64 baseline (SSE2) variant (chosen at run time)";
+#elif defined(WETGRAN_NATIVE_BUILD)
+  return "one variant, compiled for the build machine (-march=native)";
+#else
+  return "one variant, the compiler's default target";
+#endif
 }
 
 }  // namespace wetgran::dem

@@ -12,6 +12,7 @@
 // back through Q^-1.
 #include <cstddef>
 #include <cstdint>
+#include <string>
 
 #include "dem/config/parameters.hpp"
 #include "dem/core/vector.hpp"
@@ -21,6 +22,11 @@
 namespace wetgran::dem {
 
 constexpr std::size_t kPairBlock = 1024;
+// Length of each block array: one cache line more than the block, so that the arrays
+// of a block do not start at multiples of 4 KiB. At exactly 8 KiB apart, element q of
+// every array falls into the same L1 set and the ~30 streams of the gather and compute
+// passes evict each other (measured with wetgran-bench, peer slab: the step took 2.1 times as long).
+constexpr std::size_t kPairStride = kPairBlock + 8;
 
 struct PairLaw {
   double kn = 0, gn = 0, kt = 0, gt = 0, mu = 0;
@@ -43,9 +49,9 @@ inline double bridgeRadius(double ri, double rj) { return 2.0 * ri * rj / (ri + 
 
 // Block outputs in i's frame: force on i, torque on i, torque on j's image.
 struct PairBlockResult {
-  alignas(64) double fx[kPairBlock], fy[kPairBlock], fz[kPairBlock];
-  alignas(64) double tix[kPairBlock], tiy[kPairBlock], tiz[kPairBlock];
-  alignas(64) double tjx[kPairBlock], tjy[kPairBlock], tjz[kPairBlock];
+  alignas(64) double fx[kPairStride], fy[kPairStride], fz[kPairStride];
+  alignas(64) double tix[kPairStride], tiy[kPairStride], tiz[kPairStride];
+  alignas(64) double tjx[kPairStride], tjy[kPairStride], tjz[kPairStride];
 };
 
 struct PairKernelInput {
@@ -66,6 +72,10 @@ struct PairKernelInput {
 // Pairs [k0, k1), k1 - k0 <= kPairBlock; result index = k - k0.
 void computePairBlock(const PairLaw& law, const PairKernelInput& in, std::size_t k0,
                       std::size_t k1, PairBlockResult& out);
+
+// Which compiled variant of computePairBlock runs on this CPU (see the .cpp), for the
+// benchmark's header.
+std::string pairKernelInstructionSet();
 
 // Capillary force magnitude for gap s (s > 0 separated, <= 0 in contact) and radius R.
 double capillaryForce(const PairLaw& law, double gap, double radius);
