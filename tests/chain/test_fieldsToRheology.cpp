@@ -1,0 +1,109 @@
+// Coarse graining -> rheology: wetgran-fit must read the fields.h5 and cells.csv that
+// wetgran-dem writes (docs/file-formats.md, "Coarse-grained fields") with every value
+// and flag intact, and the grain's diameter and density from fields.h5's metadata,
+// which I (Eq. 20) and the flow rule's muICoeffs depend on. A change to the layout on
+// either side fails here, not in a user's fit.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "dem/coarse_graining/fieldsFile.hpp"
+#include "dem/coarse_graining/timeAverage.hpp"
+#include "rheology/cellTable.hpp"
+#include "tests/coarse_graining/constructedParticles.hpp"
+
+namespace wetgran {
+namespace {
+
+namespace cg = dem::cg;
+
+// The two stages spell the flag bits separately; they must mean the same.
+static_assert(std::uint32_t(cg::tooFewParticles) == rheology::kTooFewParticles);
+static_assert(std::uint32_t(cg::lowStrainRate) == rheology::kStrainRateBelowThreshold);
+static_assert(std::uint32_t(cg::wallLayer) == rheology::kWallLayer);
+static_assert(std::uint32_t(cg::notFinite) == rheology::kNotFinite);
+
+// Both NaN (an empty cell's eta, I) or equal to `relative`.
+bool agrees(double written, double read, double relative) {
+  if (std::isnan(written) || std::isnan(read)) return std::isnan(written) && std::isnan(read);
+  return std::abs(written - read) <= relative * std::abs(written);
+}
+
+// A sheared ring of particles with contacts, so that every field is non-trivial and
+// some cells carry flags (empty cells near the top).
+cg::Fields shearedRingFields(const dem::RunConfig& config) {
+  cg::TimeAverage average(config);
+  dem::Snapshot s = cg::test::randomRotatingParticles(
+      config, 2000, 0.014, [](double r, double) { return 0.06 * (r - 0.02) / 0.04; }, 7);
+  for (std::uint32_t k = 0; k + 1 < 2000; k += 3)
+    cg::test::addContact(s, k, k + 1, dem::Vec3(-1e-3, 3e-4, 2e-4), dem::Vec3(0, 0, 1e-4));
+  average.add(s);
+  return average.evaluate();
+}
+
+class FieldsToRheology : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() / ("wetgran-contract-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir_);
+    config_ = cg::test::smallConfig();
+    fields_ = std::make_unique<cg::Fields>(shearedRingFields(config_));
+    h5_ = (dir_ / "fields.h5").string();
+    cg::writeFields(h5_, *fields_, config_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  // Every column of `t` against the fields, to `relative` (0 = bit for bit).
+  void expectSameCells(const rheology::CellTable& t, double relative) const {
+    const cg::Fields& f = *fields_;
+    ASSERT_EQ(t.size(), f.grid.size());
+    std::size_t flagged = 0;
+    for (std::size_t c = 0; c < f.grid.size(); ++c) {
+      EXPECT_TRUE(agrees(f.r[c], t.r[c], relative)) << "r, cell " << c;
+      EXPECT_TRUE(agrees(f.z[c], t.z[c], relative)) << "z, cell " << c;
+      EXPECT_TRUE(agrees(f.phi[c], t.phi[c], relative)) << "phi, cell " << c;
+      EXPECT_TRUE(agrees(f.gammadot[c], t.gammadot[c], relative)) << "gammadot, cell " << c;
+      EXPECT_TRUE(agrees(f.tau[c], t.tau[c], relative)) << "tau, cell " << c;
+      EXPECT_TRUE(agrees(f.p[c], t.p[c], relative)) << "p, cell " << c;
+      EXPECT_TRUE(agrees(f.eta[c], t.eta[c], relative)) << "eta, cell " << c;
+      EXPECT_TRUE(agrees(f.I[c], t.I[c], relative)) << "I, cell " << c;
+      EXPECT_TRUE(agrees(f.mu[c], t.mu[c], relative)) << "mu, cell " << c;
+      EXPECT_TRUE(agrees(f.count[c], t.count[c], relative)) << "count, cell " << c;
+      EXPECT_EQ(f.flags[c], t.flags[c]) << "flags, cell " << c;
+      flagged += f.flags[c] != 0;
+    }
+    // The check means something only if both kinds of cell are there.
+    EXPECT_GT(flagged, 0u);
+    EXPECT_LT(flagged, f.grid.size());
+  }
+
+  std::filesystem::path dir_;
+  dem::RunConfig config_;
+  std::unique_ptr<cg::Fields> fields_;
+  std::string h5_;
+};
+
+TEST_F(FieldsToRheology, Hdf5CellsAreReadBitForBit) {
+  const rheology::CellTable t = rheology::readCellTable(h5_);
+  expectSameCells(t, 0.0);
+}
+
+TEST_F(FieldsToRheology, Hdf5MetadataGivesTheGrain) {
+  const rheology::CellTable t = rheology::readCellTable(h5_);
+  ASSERT_GT(fields_->particleDiameter, 0.0);
+  EXPECT_EQ(t.particleDiameter(), fields_->particleDiameter);
+  EXPECT_EQ(t.particleDensity(), fields_->particleDensity);
+}
+
+TEST_F(FieldsToRheology, CsvCellsAgreeToTheirPrintedDigits) {
+  const std::string csv = cg::csvPathFor(h5_);
+  ASSERT_TRUE(std::filesystem::exists(csv)) << "writeFields wrote no " << csv;
+  const rheology::CellTable t = rheology::readCellTable(csv);
+  expectSameCells(t, 1e-8);  // cells.csv prints 10 significant digits
+}
+
+}  // namespace
+}  // namespace wetgran
