@@ -71,6 +71,7 @@ struct DemSystem::Impl {
   std::vector<std::size_t> wallRangeStart;  // wall-contact ranges per thread
   std::vector<std::vector<Spill>> spills;
   std::vector<std::unique_ptr<PairBlockResult>> blocks;
+  std::vector<char> moved;                   // per range: moved beyond skin/2 this step
 
   void setUp() {
     checkParticles(p);
@@ -215,14 +216,12 @@ struct DemSystem::Impl {
     buildFromReference(records);
   }
 
-  bool needsRebuild() const {
+  // Whether a particle of slots [lo, hi) has moved more than skin/2 since the rebuild.
+  bool movedBeyondHalfSkin(std::size_t lo, std::size_t hi) const {
     const double lim = 0.25 * s.skin * s.skin;  // (skin/2)^2
-    const std::size_t n = p.size();
-    int flag = 0;
-#pragma omp parallel for num_threads(nThreads) reduction(| : flag) schedule(static)
-    for (std::size_t i = 0; i < n; ++i)
-      if ((p.position[i] - reference[i]).squaredNorm() > lim) flag = 1;
-    return flag != 0;
+    bool moved = false;
+    for (std::size_t i = lo; i < hi; ++i) moved |= (p.position[i] - reference[i]).squaredNorm() > lim;
+    return moved;
   }
 
   void wallForce(std::size_t k) {
@@ -247,7 +246,10 @@ struct DemSystem::Impl {
     p.torque[i] += (-a * n).cross(ft);
   }
 
-  void computeForces() {
+  // Forces and torques of all particles, by the calling team of threads (inside a
+  // parallel region): thread tid does the ranges tid, tid + nt, ... . Ends with each
+  // range's sums complete, after one barrier; the caller may go on with that range.
+  void computeForcesInRegion(int tid, int nt) {
     PairKernelInput in;
     in.x = p.position.data();
     in.v = p.velocity.data();
@@ -262,9 +264,7 @@ struct DemSystem::Impl {
     in.rolling = withRolling ? hist.rolling.data() : nullptr;
     in.torsion = withTorsion ? hist.torsion.data() : nullptr;
     const Vec3 g = s.gravity;
-#pragma omp parallel num_threads(nThreads)
     {
-      const int nt = omp_get_num_threads(), tid = omp_get_thread_num();
       for (int t = tid; t < nThreads; t += nt) {
         const std::size_t lo = rangeStart[t], hi = rangeStart[t + 1];
         for (std::size_t i = lo; i < hi; ++i) {
@@ -312,29 +312,34 @@ struct DemSystem::Impl {
     }
   }
 
-  void integrateFirst() {
-    const WallMotion motion = s.wallMotion;
+  void computeForces() {
 #pragma omp parallel num_threads(nThreads)
-    {
-      const int nt = omp_get_num_threads(), tid = omp_get_thread_num();
-      for (int t = tid; t < nThreads; t += nt)
-        kickDrift(p, rangeStart[t], rangeStart[t + 1], dt, motion);
-    }
+    computeForcesInRegion(omp_get_thread_num(), omp_get_num_threads());
   }
 
-  void integrateSecond() {
+  // One time step in one parallel region (each fork/join wakes the other threads, which
+  // costs as much as a small system's whole step): kick-drift of each thread's ranges,
+  // one barrier to agree whether the list must be rebuilt, the rebuild by one thread,
+  // forces, then the closing kick of each range as soon as its sums are complete.
+  void step() {
+    const WallMotion motion = s.wallMotion;
+    moved.assign(nThreads, 0);
 #pragma omp parallel num_threads(nThreads)
     {
       const int nt = omp_get_num_threads(), tid = omp_get_thread_num();
+      for (int t = tid; t < nThreads; t += nt) {
+        kickDrift(p, rangeStart[t], rangeStart[t + 1], dt, motion);
+        moved[t] = movedBeyondHalfSkin(rangeStart[t], rangeStart[t + 1]);
+      }
+#pragma omp barrier
+      // Every thread reads the same flags, so all take the same branch.
+      if (std::find(moved.begin(), moved.end(), 1) != moved.end()) {
+#pragma omp single
+        rebuild(false);  // ends with a barrier: the new ranges are seen by all
+      }
+      computeForcesInRegion(tid, nt);
       for (int t = tid; t < nThreads; t += nt) kick(p, rangeStart[t], rangeStart[t + 1], dt);
     }
-  }
-
-  void step() {
-    integrateFirst();
-    if (needsRebuild()) rebuild(false);
-    computeForces();
-    integrateSecond();
     time += dt;
     ++steps;
     ++stepsSinceResort;
