@@ -16,6 +16,10 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 # The default build runs on any x86-64 machine; WETGRAN_NATIVE tunes for this CPU
 # (AVX-512 where present). -fno-math-errno lets GCC vectorise sqrt in the force loop.
 option(WETGRAN_NATIVE "Tune for the build machine's CPU (-march=native)" OFF)
+# Experimental: AVX-512F/AVX2/SSE2 variants of the pair kernel, picked at run time
+# (2x faster here). Off by default until the wrong results of an earlier AVX-512
+# build are understood (docs/performance.md, "Findings").
+option(WETGRAN_KERNEL_VARIANTS "Compile the pair kernel for several instruction sets" OFF)
 option(WETGRAN_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(WETGRAN_BUILD_BENCH "Build the benchmarks in bench/" ON)
 set(WETGRAN_OPENFOAM "AUTO" CACHE STRING "Build foam_solver/ against OpenFOAM v1912: AUTO, ON or OFF")
@@ -25,6 +29,9 @@ add_compile_options(-Wall -Wextra -fno-math-errno)
 if(WETGRAN_NATIVE)
   add_compile_options(-march=native)
   add_compile_definitions(WETGRAN_NATIVE_BUILD)
+endif()
+if(WETGRAN_KERNEL_VARIANTS)
+  add_compile_definitions(WETGRAN_KERNEL_VARIANTS)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

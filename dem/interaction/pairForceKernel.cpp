@@ -65,11 +65,14 @@ struct PairScratch {
   alignas(64) double br[kPairStride];
 };
 
-template <CapillaryLaw Law>
-[[gnu::always_inline]] inline void pairBlock(const PairLaw& law, const PairKernelInput& in, std::size_t k0, std::size_t k1,
-               PairBlockResult& out) {
-  thread_local PairScratch scratch;
-  PairScratch& b = scratch;
+// Pass 1 of a block: gather, j seen through its image in i's frame. Kept out of the
+// instruction-set variants of computePairBlock (noinline: compiled once, for the
+// default target): its loads are indirect and gain nothing from wider vectors, and
+// inside the AVX-512F variant (GCC 12) this loop gave wrong pair data: the quick
+// preset turned almost as a solid body instead of forming its shear band. The test
+// PairKernel.FullBlockMatchesTheScalarLaws checks every variant against the laws.
+[[gnu::noinline]] void gatherBlock(const PairKernelInput& in, std::size_t k0, std::size_t m,
+                                   bool withBridge, PairScratch& b) {
   const double* __restrict x = in.x->data();
   const double* __restrict v = in.v->data();
   const double* __restrict w = in.w->data();
@@ -77,14 +80,11 @@ template <CapillaryLaw Law>
   const std::uint32_t* __restrict pi = in.first;
   const std::uint32_t* __restrict pj = in.second;
   const std::uint8_t* __restrict img = in.image;
-  double* __restrict chi = in.tangential->data();
-  std::uint8_t* __restrict bridge = in.bridge;
+  const double* __restrict chi = in.tangential->data();
+  const std::uint8_t* __restrict bridge = in.bridge;
   const double* cosA = in.images->cosA;
   const double* sinA = in.images->sinA;
   const double* shX = in.images->shiftX;
-  const std::size_t m = k1 - k0;
-
-  // Pass 1: gather, j seen through its image in i's frame.
   for (std::size_t q = 0; q < m; ++q) {
     const std::size_t k = k0 + q;
     const std::size_t i = 3 * std::size_t(pi[k]), j = 3 * std::size_t(pj[k]);
@@ -107,8 +107,25 @@ template <CapillaryLaw Law>
     b.cx[q] = chi[3 * k];
     b.cy[q] = chi[3 * k + 1];
     b.cz[q] = chi[3 * k + 2];
-    if constexpr (Law != CapillaryLaw::none) b.br[q] = bridge[k];
+    if (withBridge) b.br[q] = bridge[k];
   }
+
+}
+
+template <CapillaryLaw Law>
+[[gnu::always_inline]] inline void pairBlock(const PairLaw& law, const PairKernelInput& in, std::size_t k0, std::size_t k1,
+               PairBlockResult& out) {
+  thread_local PairScratch scratch;
+  PairScratch& b = scratch;
+  const double* __restrict rad = in.radius;
+  const std::uint32_t* __restrict pi = in.first;
+  const std::uint32_t* __restrict pj = in.second;
+  const std::uint8_t* __restrict img = in.image;
+  double* __restrict chi = in.tangential->data();
+  std::uint8_t* __restrict bridge = in.bridge;
+  const std::size_t m = k1 - k0;
+
+  gatherBlock(in, k0, m, Law != CapillaryLaw::none, b);
 
   const double kn = law.kn, gn = law.gn, kt = law.kt, gt = law.gt, mu = law.mu, dt = law.dt;
   const double invKt = kt > 0.0 ? 1.0 / kt : 0.0;
@@ -264,7 +281,10 @@ template <CapillaryLaw Law>
 // and still computes 4 or 8 pairs per instruction where AVX2 or AVX-512 is present.
 // pairBlock is inlined into each clone, so each gets its own vectorised loops.
 // A -march=native build (WETGRAN_NATIVE) needs no clones.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(WETGRAN_NATIVE_BUILD)
+// Experimental, off by default (CMake option WETGRAN_KERNEL_VARIANTS): see the note at
+// gatherBlock.
+#if defined(WETGRAN_KERNEL_VARIANTS) && defined(__x86_64__) && defined(__GNUC__) && \
+    !defined(__clang__) && !defined(WETGRAN_NATIVE_BUILD)
 #define WETGRAN_PAIR_KERNEL_CLONES 1
 __attribute__((target_clones("avx512f", "avx2", "default")))
 #endif
@@ -293,7 +313,7 @@ std::string pairKernelInstructionSet() {
 #elif defined(WETGRAN_NATIVE_BUILD)
   return "one variant, compiled for the build machine (-march=native)";
 #else
-  return "one variant, the compiler's default target";
+  return "one variant, the x86-64 baseline (SSE2); WETGRAN_KERNEL_VARIANTS=OFF";
 #endif
 }
 
