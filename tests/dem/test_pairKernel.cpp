@@ -51,29 +51,36 @@ void expectNear(const Vec3& kernel, const Vec3& reference, double scale, const c
     EXPECT_NEAR(kernel(a), reference(a), 1e-9 * scale) << what << " of pair " << q << ", component " << a;
 }
 
-class PairKernel : public ::testing::TestWithParam<double> {};
+struct KernelCase {
+  double friction;     // 0.01 (paper: most contacts slide), 0.5 (most stick)
+  std::size_t offset;  // first pair of the block in the list
+  std::size_t pairs;   // block length: a full block, and lengths that end mid-vector
+};
+
+class PairKernel : public ::testing::TestWithParam<KernelCase> {};
 
 TEST_P(PairKernel, FullBlockMatchesTheScalarLaws) {
   ContactParameters contact;
-  contact.frictionCoefficient = GetParam();  // 0.01 (paper: most contacts slide), 0.5 (most stick)
+  const KernelCase param = GetParam();
+  contact.frictionCoefficient = param.friction;
   const PairLaw law = makePairLaw(contact, CapillaryParameters{}, 1.2e-5);
   PeriodicBoundary sector;
   sector.kind = PeriodicKind::rotationalZ;
   sector.angle = M_PI / 6.0;
   const ImageTable images(sector);
 
-  const std::size_t m = kPairBlock;
+  const std::size_t k0 = param.offset, m = param.pairs, total = k0 + m;
   const double radius = 1e-3;
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   auto randomVec = [&](double scale) { return Vec3(scale * unit(rng), scale * unit(rng), scale * unit(rng)); };
 
-  std::vector<Vec3> x(2 * m), v(2 * m), w(2 * m), spring(m);
-  std::vector<double> rad(2 * m);
-  std::vector<std::uint32_t> first(m), second(m);
-  std::vector<std::uint8_t> image(m), bridge(m, 0);
-  std::vector<Reference> expected(m);
-  for (std::size_t q = 0; q < m; ++q) {
+  std::vector<Vec3> x(2 * total), v(2 * total), w(2 * total), spring(total);
+  std::vector<double> rad(2 * total);
+  std::vector<std::uint32_t> first(total), second(total);
+  std::vector<std::uint8_t> image(total), bridge(total, 0);
+  std::vector<Reference> expected(total);
+  for (std::size_t q = 0; q < total; ++q) {
     const std::size_t i = 2 * q, j = 2 * q + 1;
     const int code = int(q % 3);
     rad[i] = radius * (1.0 + 0.1 * unit(rng));
@@ -111,30 +118,38 @@ TEST_P(PairKernel, FullBlockMatchesTheScalarLaws) {
   in.bridge = bridge.data();
   in.rolling = nullptr;
   in.torsion = nullptr;
+  const std::vector<Vec3> springBefore = spring;
   auto out = std::make_unique<PairBlockResult>();
-  computePairBlock(law, in, 0, m, *out);
+  computePairBlock(law, in, k0, total, *out);
 
   std::size_t contacts = 0, sliding = 0;
-  for (std::size_t q = 0; q < m; ++q) {
-    const Reference& e = expected[q];
+  for (std::size_t k = k0; k < total; ++k) {
+    const std::size_t q = k - k0;  // index in the block's results
+    const Reference& e = expected[k];
     const double scale = std::max(e.force.norm(), 1e-12);
     expectNear(Vec3(out->fx[q], out->fy[q], out->fz[q]), e.force, scale, "force", q);
     expectNear(Vec3(out->tix[q], out->tiy[q], out->tiz[q]), e.torqueI, scale * radius, "torque on i", q);
     expectNear(Vec3(out->tjx[q], out->tjy[q], out->tjz[q]), e.torqueJ, scale * radius, "torque on j", q);
-    expectNear(spring[q], e.spring, std::max(e.spring.norm(), 1e-12), "spring", q);
+    expectNear(spring[k], e.spring, std::max(e.spring.norm(), 1e-12), "spring", q);
     if (e.force.norm() > 0.0) ++contacts;
-    const double fn = e.force.dot((x[first[q]] - images.position(x[second[q]], image[q])).normalized());
-    const Vec3 ft = e.force - fn * (x[first[q]] - images.position(x[second[q]], image[q])).normalized();
+    const Vec3 n = (x[first[k]] - images.position(x[second[k]], image[k])).normalized();
+    const double fn = e.force.dot(n);
+    const Vec3 ft = e.force - fn * n;
     if (ft.norm() >= law.mu * fn * (1.0 - 1e-12) && fn > 0.0) ++sliding;
   }
   // The block must exercise contacts and gaps, sliding and sticking alike.
   EXPECT_GT(contacts, m / 5);
   EXPECT_LT(contacts, m);
-  if (GetParam() < 0.1) EXPECT_GT(sliding, contacts / 2);
+  // Pairs outside [k0, k0 + m) are not the block's: their springs stay as they were.
+  for (std::size_t k = 0; k < k0; ++k) EXPECT_EQ(spring[k], springBefore[k]) << "pair " << k;
+  if (param.friction < 0.1) EXPECT_GT(sliding, contacts / 2);
   else EXPECT_LT(sliding, contacts / 2);
 }
 
-INSTANTIATE_TEST_SUITE_P(Friction, PairKernel, ::testing::Values(0.01, 0.5));
+INSTANTIATE_TEST_SUITE_P(Blocks, PairKernel,
+                         ::testing::Values(KernelCase{0.01, 0, kPairBlock}, KernelCase{0.5, 0, kPairBlock},
+                                           KernelCase{0.01, 5, kPairBlock - 5},
+                                           KernelCase{0.01, 3, 13}, KernelCase{0.5, 7, 437}));
 
 }  // namespace
 }  // namespace wetgran::dem
