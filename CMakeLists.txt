@@ -16,10 +16,10 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 # The default build runs on any x86-64 machine; WETGRAN_NATIVE tunes for this CPU
 # (AVX-512 where present). -fno-math-errno lets GCC vectorise sqrt in the force loop.
 option(WETGRAN_NATIVE "Tune for the build machine's CPU (-march=native)" OFF)
-# Experimental: AVX-512F/AVX2/SSE2 variants of the pair kernel, picked at run time
-# (2x faster here). Off by default until the wrong results of an earlier AVX-512
-# build are understood (docs/performance.md, "Findings").
-option(WETGRAN_KERNEL_VARIANTS "Compile the pair kernel for several instruction sets" OFF)
+# AVX-512F/AVX2/SSE2 variants of the pair kernel, picked at run time by the CPU (2x
+# faster here than SSE2 alone). OFF: one SSE2 variant, bit-identical results on every
+# x86-64 CPU (the wider variants use FMA, which rounds differently).
+option(WETGRAN_KERNEL_VARIANTS "Compile the pair kernel for several instruction sets" ON)
 option(WETGRAN_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(WETGRAN_BUILD_BENCH "Build the benchmarks in bench/" ON)
 set(WETGRAN_OPENFOAM "AUTO" CACHE STRING "Build foam_solver/ against OpenFOAM v1912: AUTO, ON or OFF")

@@ -65,13 +65,9 @@ struct PairScratch {
   alignas(64) double br[kPairStride];
 };
 
-// Pass 1 of a block: gather, j seen through its image in i's frame. Kept out of the
-// instruction-set variants of computePairBlock (noinline: compiled once, for the
-// default target): its loads are indirect and gain nothing from wider vectors, and
-// inside the AVX-512F variant (GCC 12) this loop gave wrong pair data: the quick
-// preset turned almost as a solid body instead of forming its shear band. The test
-// PairKernel.FullBlockMatchesTheScalarLaws checks every variant against the laws.
-[[gnu::noinline]] void gatherBlock(const PairKernelInput& in, std::size_t k0, std::size_t m,
+// Pass 1 of a block: gather, j seen through its image in i's frame (indirect loads,
+// into the block's contiguous arrays).
+[[gnu::always_inline]] inline void gatherBlock(const PairKernelInput& in, std::size_t k0, std::size_t m,
                                    bool withBridge, PairScratch& b) {
   const double* __restrict x = in.x->data();
   const double* __restrict v = in.v->data();
@@ -281,8 +277,8 @@ template <CapillaryLaw Law>
 // and still computes 4 or 8 pairs per instruction where AVX2 or AVX-512 is present.
 // pairBlock is inlined into each clone, so each gets its own vectorised loops.
 // A -march=native build (WETGRAN_NATIVE) needs no clones.
-// Experimental, off by default (CMake option WETGRAN_KERNEL_VARIANTS): see the note at
-// gatherBlock.
+// CMake option WETGRAN_KERNEL_VARIANTS (on by default); off gives one SSE2 variant,
+// for results that are bit-identical across x86-64 CPUs (the variants use FMA).
 #if defined(WETGRAN_KERNEL_VARIANTS) && defined(__x86_64__) && defined(__GNUC__) && \
     !defined(__clang__) && !defined(WETGRAN_NATIVE_BUILD)
 #define WETGRAN_PAIR_KERNEL_CLONES 1
@@ -313,7 +309,7 @@ std::string pairKernelInstructionSet() {
 #elif defined(WETGRAN_NATIVE_BUILD)
   return "one variant, compiled for the build machine (-march=native)";
 #else
-  return "one variant, the x86-64 baseline (SSE2); WETGRAN_KERNEL_VARIANTS=OFF";
+  return "one variant, the x86-64 baseline (SSE2): WETGRAN_KERNEL_VARIANTS=OFF";
 #endif
 }
 

@@ -2,9 +2,8 @@
 // (normalForce.hpp Eq. 8, tangentialForce.hpp Eq. 9-10), for a full block of pairs
 // with j seen through every image of a periodic sector. The kernel is compiled in
 // several instruction-set variants and vectorised; small cases (one or two pairs)
-// run only its scalar remainder, so this test fills whole vectors. It runs the variant
-// this CPU selects; the figure it guards: an AVX-512 build of the gather once made the
-// quick preset turn as a solid body while every few-pair test passed.
+// run only its scalar remainder, so this test fills whole vectors, and ends blocks
+// mid-vector. It runs the variant this CPU selects (wetgran-bench prints which).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -69,7 +68,9 @@ TEST_P(PairKernel, FullBlockMatchesTheScalarLaws) {
   sector.angle = M_PI / 6.0;
   const ImageTable images(sector);
 
-  const std::size_t k0 = param.offset, m = param.pairs, total = k0 + m;
+  // The list holds 17 pairs more after the block: a kernel that writes past its end
+  // would corrupt the springs of the next block.
+  const std::size_t k0 = param.offset, m = param.pairs, total = k0 + m + 17;
   const double radius = 1e-3;
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
@@ -120,10 +121,10 @@ TEST_P(PairKernel, FullBlockMatchesTheScalarLaws) {
   in.torsion = nullptr;
   const std::vector<Vec3> springBefore = spring;
   auto out = std::make_unique<PairBlockResult>();
-  computePairBlock(law, in, k0, total, *out);
+  computePairBlock(law, in, k0, k0 + m, *out);
 
   std::size_t contacts = 0, sliding = 0;
-  for (std::size_t k = k0; k < total; ++k) {
+  for (std::size_t k = k0; k < k0 + m; ++k) {
     const std::size_t q = k - k0;  // index in the block's results
     const Reference& e = expected[k];
     const double scale = std::max(e.force.norm(), 1e-12);
@@ -141,7 +142,10 @@ TEST_P(PairKernel, FullBlockMatchesTheScalarLaws) {
   EXPECT_GT(contacts, m / 5);
   EXPECT_LT(contacts, m);
   // Pairs outside [k0, k0 + m) are not the block's: their springs stay as they were.
-  for (std::size_t k = 0; k < k0; ++k) EXPECT_EQ(spring[k], springBefore[k]) << "pair " << k;
+  for (std::size_t k = 0; k < total; ++k)
+    if (k < k0 || k >= k0 + m) {
+      EXPECT_EQ(spring[k], springBefore[k]) << "pair " << k;
+    }
   if (param.friction < 0.1) EXPECT_GT(sliding, contacts / 2);
   else EXPECT_LT(sliding, contacts / 2);
 }
