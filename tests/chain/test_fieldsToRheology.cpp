@@ -11,9 +11,8 @@
 #include <filesystem>
 
 #include "dem/coarse_graining/fieldsFile.hpp"
-#include "dem/coarse_graining/timeAverage.hpp"
 #include "rheology/cellTable.hpp"
-#include "tests/coarse_graining/constructedParticles.hpp"
+#include "tests/coarse_graining/shearedRingFields.hpp"
 
 namespace wetgran {
 namespace {
@@ -32,25 +31,13 @@ bool agrees(double written, double read, double relative) {
   return std::abs(written - read) <= relative * std::abs(written);
 }
 
-// A sheared ring of particles with contacts, so that every field is non-trivial and
-// some cells carry flags (empty cells near the top).
-cg::Fields shearedRingFields(const dem::RunConfig& config) {
-  cg::TimeAverage average(config);
-  dem::Snapshot s = cg::test::randomRotatingParticles(
-      config, 2000, 0.014, [](double r, double) { return 0.06 * (r - 0.02) / 0.04; }, 7);
-  for (std::uint32_t k = 0; k + 1 < 2000; k += 3)
-    cg::test::addContact(s, k, k + 1, dem::Vec3(-1e-3, 3e-4, 2e-4), dem::Vec3(0, 0, 1e-4));
-  average.add(s);
-  return average.evaluate();
-}
-
 class FieldsToRheology : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = std::filesystem::temp_directory_path() / ("wetgran-contract-" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir_);
     config_ = cg::test::smallConfig();
-    fields_ = std::make_unique<cg::Fields>(shearedRingFields(config_));
+    fields_ = std::make_unique<cg::Fields>(cg::test::shearedRingFields(config_, 7));
     h5_ = (dir_ / "fields.h5").string();
     cg::writeFields(h5_, *fields_, config_);
   }

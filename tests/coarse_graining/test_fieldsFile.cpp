@@ -7,21 +7,14 @@
 #include <sstream>
 
 #include "dem/coarse_graining/fieldsFile.hpp"
-#include "dem/coarse_graining/timeAverage.hpp"
-#include "tests/coarse_graining/constructedParticles.hpp"
+#include "tests/coarse_graining/shearedRingFields.hpp"
 
 namespace wetgran::dem::cg {
 namespace {
 
 bool same(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); }
 
-Fields someFields(const RunConfig& config) {
-  TimeAverage avg(config);
-  Snapshot s = test::randomRotatingParticles(config, 2000, 0.014, [](double r, double) { return 0.06 * (r - 0.02) / 0.04; }, 2);
-  for (std::uint32_t k = 0; k + 1 < 2000; k += 3) test::addContact(s, k, k + 1, Vec3(-1e-3, 3e-4, 2e-4), Vec3(0, 0, 1e-4));
-  avg.add(s);
-  return avg.evaluate();
-}
+Fields someFields(const RunConfig& config) { return test::shearedRingFields(config, 2); }
 
 class FieldsFile : public ::testing::Test {
  protected:
