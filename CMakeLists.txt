@@ -17,8 +17,8 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 # (AVX-512 where present). -fno-math-errno lets GCC vectorise sqrt in the force loop.
 option(WETGRAN_NATIVE "Tune for the build machine's CPU (-march=native)" OFF)
 # AVX-512F/AVX2/SSE2 variants of the pair kernel, picked at run time by the CPU (2x
-# faster here than SSE2 alone). OFF: one SSE2 variant, bit-identical results on every
-# x86-64 CPU (the wider variants use FMA, which rounds differently).
+# faster here than SSE2 alone). They round alike (the kernel is built without FMA,
+# dem/interaction/CMakeLists.txt); OFF builds the SSE2 variant only.
 option(WETGRAN_KERNEL_VARIANTS "Compile the pair kernel for several instruction sets" ON)
 option(WETGRAN_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(WETGRAN_BUILD_BENCH "Build the benchmarks in bench/" ON)

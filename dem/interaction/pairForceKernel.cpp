@@ -54,7 +54,8 @@ namespace {
 
 // Block-local copies of the pair data in structure-of-arrays form: the gather pass
 // fills them (indirect loads, scalar), the compute pass then runs on contiguous arrays
-// only, which vectorises on any x86-64 (SSE2) and widens with -march=native.
+// only, which vectorises on any x86-64 (SSE2) and widens in the AVX2 and AVX-512F
+// variants of computePairBlock.
 struct PairScratch {
   alignas(64) double dx[kPairStride], dy[kPairStride], dz[kPairStride];
   alignas(64) double dvx[kPairStride], dvy[kPairStride], dvz[kPairStride];
@@ -67,8 +68,8 @@ struct PairScratch {
 
 // Pass 1 of a block: gather, j seen through its image in i's frame (indirect loads,
 // into the block's contiguous arrays).
-[[gnu::always_inline]] inline void gatherBlock(const PairKernelInput& in, std::size_t k0, std::size_t m,
-                                   bool withBridge, PairScratch& b) {
+[[gnu::always_inline]] inline void gatherBlock(const PairKernelInput& in, std::size_t k0,
+                                               std::size_t m, bool withBridge, PairScratch& b) {
   const double* __restrict x = in.x->data();
   const double* __restrict v = in.v->data();
   const double* __restrict w = in.w->data();
@@ -105,12 +106,11 @@ struct PairScratch {
     b.cz[q] = chi[3 * k + 2];
     if (withBridge) b.br[q] = bridge[k];
   }
-
 }
 
 template <CapillaryLaw Law>
-[[gnu::always_inline]] inline void pairBlock(const PairLaw& law, const PairKernelInput& in, std::size_t k0, std::size_t k1,
-               PairBlockResult& out) {
+[[gnu::always_inline]] inline void pairBlock(const PairLaw& law, const PairKernelInput& in,
+                                             std::size_t k0, std::size_t k1, PairBlockResult& out) {
   thread_local PairScratch scratch;
   PairScratch& b = scratch;
   const double* __restrict rad = in.radius;
@@ -277,8 +277,8 @@ template <CapillaryLaw Law>
 // and still computes 4 or 8 pairs per instruction where AVX2 or AVX-512 is present.
 // pairBlock is inlined into each clone, so each gets its own vectorised loops.
 // A -march=native build (WETGRAN_NATIVE) needs no clones.
-// CMake option WETGRAN_KERNEL_VARIANTS (on by default); off gives one SSE2 variant,
-// for results that are bit-identical across x86-64 CPUs (the variants use FMA).
+// CMake option WETGRAN_KERNEL_VARIANTS (on by default); off gives the SSE2 variant
+// only. Without FMA (dem/interaction/CMakeLists.txt) all variants give the same bits.
 #if defined(WETGRAN_KERNEL_VARIANTS) && defined(__x86_64__) && defined(__GNUC__) && \
     !defined(__clang__) && !defined(WETGRAN_NATIVE_BUILD)
 #define WETGRAN_PAIR_KERNEL_CLONES 1

@@ -25,7 +25,8 @@ constexpr std::size_t kPairBlock = 1024;
 // Length of each block array: one cache line more than the block, so that the arrays
 // of a block do not start at multiples of 4 KiB. At exactly 8 KiB apart, element q of
 // every array falls into the same L1 set and the ~30 streams of the gather and compute
-// passes evict each other (measured with wetgran-bench, peer slab: the step took 2.1 times as long).
+// passes evict each other (measured with wetgran-bench, peer slab: the step took 2.1
+// times as long).
 constexpr std::size_t kPairStride = kPairBlock + 8;
 
 struct PairLaw {

@@ -264,51 +264,49 @@ struct DemSystem::Impl {
     in.rolling = withRolling ? hist.rolling.data() : nullptr;
     in.torsion = withTorsion ? hist.torsion.data() : nullptr;
     const Vec3 g = s.gravity;
-    {
-      for (int t = tid; t < nThreads; t += nt) {
-        const std::size_t lo = rangeStart[t], hi = rangeStart[t + 1];
-        for (std::size_t i = lo; i < hi; ++i) {
-          p.force[i] = p.mobility[i] == Mobility::free ? Vec3(p.mass[i] * g) : Vec3::Zero();
-          p.torque[i].setZero();
-        }
-        std::vector<Spill>& spill = spills[t];
-        spill.clear();
-        PairBlockResult& out = *blocks[t];
-        const std::size_t kEnd = list.rowStart[hi];
-        for (std::size_t k0 = list.rowStart[lo]; k0 < kEnd; k0 += kPairBlock) {
-          const std::size_t k1 = std::min(kEnd, k0 + kPairBlock);
-          computePairBlock(law, in, k0, k1, out);
-          for (std::size_t k = k0; k < k1; ++k) {
-            const std::size_t q = k - k0;
-            const std::uint32_t i = list.first[k], j = list.second[k];
-            const Vec3 f(out.fx[q], out.fy[q], out.fz[q]);
-            p.force[i] += f;
-            p.torque[i] += Vec3(out.tix[q], out.tiy[q], out.tiz[q]);
-            const int c = list.image[k];
-            const Vec3 fj = c ? Vec3(-images.vectorInverse(f, c)) : Vec3(-f);
-            const Vec3 tj(out.tjx[q], out.tjy[q], out.tjz[q]);
-            const Vec3 tjh = c ? images.vectorInverse(tj, c) : tj;
-            if (j < hi) {
-              p.force[j] += fj;
-              p.torque[j] += tjh;
-            } else {
-              spill.push_back({j, fj, tjh});
-            }
+    for (int t = tid; t < nThreads; t += nt) {
+      const std::size_t lo = rangeStart[t], hi = rangeStart[t + 1];
+      for (std::size_t i = lo; i < hi; ++i) {
+        p.force[i] = p.mobility[i] == Mobility::free ? Vec3(p.mass[i] * g) : Vec3::Zero();
+        p.torque[i].setZero();
+      }
+      std::vector<Spill>& spill = spills[t];
+      spill.clear();
+      PairBlockResult& out = *blocks[t];
+      const std::size_t kEnd = list.rowStart[hi];
+      for (std::size_t k0 = list.rowStart[lo]; k0 < kEnd; k0 += kPairBlock) {
+        const std::size_t k1 = std::min(kEnd, k0 + kPairBlock);
+        computePairBlock(law, in, k0, k1, out);
+        for (std::size_t k = k0; k < k1; ++k) {
+          const std::size_t q = k - k0;
+          const std::uint32_t i = list.first[k], j = list.second[k];
+          const Vec3 f(out.fx[q], out.fy[q], out.fz[q]);
+          p.force[i] += f;
+          p.torque[i] += Vec3(out.tix[q], out.tiy[q], out.tiz[q]);
+          const int c = list.image[k];
+          const Vec3 fj = c ? Vec3(-images.vectorInverse(f, c)) : Vec3(-f);
+          const Vec3 tj(out.tjx[q], out.tjy[q], out.tjz[q]);
+          const Vec3 tjh = c ? images.vectorInverse(tj, c) : tj;
+          if (j < hi) {
+            p.force[j] += fj;
+            p.torque[j] += tjh;
+          } else {
+            spill.push_back({j, fj, tjh});
           }
         }
-        for (std::size_t k = wallRangeStart[t]; k < wallRangeStart[t + 1]; ++k) wallForce(k);
       }
+      for (std::size_t k = wallRangeStart[t]; k < wallRangeStart[t + 1]; ++k) wallForce(k);
+    }
 #pragma omp barrier
-      // Merge spills into their owners' ranges, sources in thread order: deterministic.
-      for (int t = tid; t < nThreads; t += nt) {
-        const std::size_t lo = rangeStart[t], hi = rangeStart[t + 1];
-        for (int src = 0; src < t; ++src)
-          for (const Spill& e : spills[src])
-            if (e.j >= lo && e.j < hi) {
-              p.force[e.j] += e.f;
-              p.torque[e.j] += e.t;
-            }
-      }
+    // Merge spills into their owners' ranges, sources in thread order: deterministic.
+    for (int t = tid; t < nThreads; t += nt) {
+      const std::size_t lo = rangeStart[t], hi = rangeStart[t + 1];
+      for (int src = 0; src < t; ++src)
+        for (const Spill& e : spills[src])
+          if (e.j >= lo && e.j < hi) {
+            p.force[e.j] += e.f;
+            p.torque[e.j] += e.t;
+          }
     }
   }
 
