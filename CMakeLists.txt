@@ -52,6 +52,7 @@ if(NOT WETGRAN_GIT_VERSION)
 endif()
 set(WETGRAN_VERSION_STRING "${PROJECT_VERSION}+${WETGRAN_GIT_VERSION}")
 
+add_subdirectory(common)   # shared by dem/ and rheology/: HDF5, atomic write, version, fields layout
 add_subdirectory(dem)
 add_subdirectory(rheology)
 add_subdirectory(foam_solver)

@@ -15,7 +15,7 @@
 #include "bench/peerBenchmark.hpp"
 #include "bench/presetBenchmark.hpp"
 #include "dem/interaction/pairForceKernel.hpp"
-#include "dem/core/version.hpp"
+#include "common/version.hpp"
 
 using namespace wetgran::bench;
 

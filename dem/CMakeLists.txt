@@ -3,11 +3,10 @@
 # library and the wetgran-dem command.
 add_library(wetgran_dem STATIC)
 target_include_directories(wetgran_dem PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(wetgran_dem PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
-                      PRIVATE tomlplusplus::tomlplusplus hdf5::hdf5)
-target_compile_definitions(wetgran_dem PRIVATE WETGRAN_VERSION_STRING="${WETGRAN_VERSION_STRING}")
+target_link_libraries(wetgran_dem PUBLIC wetgran_common Eigen3::Eigen OpenMP::OpenMP_CXX
+                      PRIVATE tomlplusplus::tomlplusplus)
 
-add_subdirectory(core)          # particles, snapshots, vectors, version
+add_subdirectory(core)          # particles, snapshots, vectors
 add_subdirectory(config)        # run parameters and their TOML reader
 add_subdirectory(interaction)   # contact laws: normal, tangential, capillary, rolling
 add_subdirectory(neighbour)     # linked cells, Verlet lists, contact history

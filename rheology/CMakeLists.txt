@@ -3,7 +3,6 @@
 find_package(nlohmann_json 3.10 REQUIRED)
 
 add_library(wetgran_rheology STATIC
-  atomicFile.cpp
   csvText.cpp
   cellTable.cpp
   cellTableHdf5.cpp
@@ -25,9 +24,8 @@ add_library(wetgran_rheology STATIC
   report.cpp)
 target_include_directories(wetgran_rheology PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(wetgran_rheology
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::GSL hdf5::hdf5)
-target_compile_definitions(wetgran_rheology PRIVATE WETGRAN_VERSION_STRING="${WETGRAN_VERSION_STRING}")
+  PUBLIC wetgran_common Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE PkgConfig::GSL)
 
 add_executable(wetgran-fit app/wetgranFit.cpp app/fitCommands.cpp)
 target_link_libraries(wetgran-fit PRIVATE wetgran_rheology CLI11::CLI11)

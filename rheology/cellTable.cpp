@@ -6,8 +6,8 @@
 namespace wetgran::rheology {
 
 const std::vector<std::string>& cellTableColumns() {
-  static const std::vector<std::string> columns{"r",  "z",   "phi", "gammadot", "tau",  "p",
-                                                "eta", "I", "mu",  "count",    "flags"};
+  static const std::vector<std::string> columns(fieldsLayout::tableColumns.begin(),
+                                                fieldsLayout::tableColumns.end());
   return columns;
 }
 

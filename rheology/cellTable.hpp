@@ -9,15 +9,17 @@
 #include <string>
 #include <vector>
 
+#include "common/fieldsLayout.hpp"
+
 namespace wetgran::rheology {
 
-// Flag bits set by the coarse-graining stage (docs/file-formats.md).
-enum CellFlag : std::uint32_t {
-  kTooFewParticles = 1u,
-  kStrainRateBelowThreshold = 2u,
-  kWallLayer = 4u,
-  kNotFinite = 8u,
-};
+// Flag bits set by the coarse-graining stage (docs/file-formats.md), declared once for
+// the writer and this reader in common/fieldsLayout.hpp.
+using fieldsLayout::CellFlag;
+using fieldsLayout::lowStrainRate;
+using fieldsLayout::notFinite;
+using fieldsLayout::tooFewParticles;
+using fieldsLayout::wallLayer;
 
 struct CellTable {
   std::vector<double> r, z;      // cell centre [m]

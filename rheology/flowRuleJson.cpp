@@ -2,14 +2,6 @@
 
 namespace wetgran::rheology {
 
-const char* wetgranVersion() {
-#ifdef WETGRAN_VERSION_STRING
-  return WETGRAN_VERSION_STRING;
-#else
-  return "unknown";
-#endif
-}
-
 nlohmann::json fitToJson(const FitResult& fit, bool withResiduals) {
   nlohmann::json j;
   j["law"] = fit.law;

@@ -12,7 +12,4 @@ namespace wetgran::rheology {
 nlohmann::json fitToJson(const FitResult& fit, bool withResiduals = false);
 nlohmann::json muTableToJson(const MuTable& table);
 
-// The version string of this build, written into every output.
-const char* wetgranVersion();
-
 }  // namespace wetgran::rheology

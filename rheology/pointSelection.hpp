@@ -23,7 +23,7 @@
 namespace wetgran::rheology {
 
 struct CellSelection {
-  std::uint32_t excludeFlags = kTooFewParticles | kStrainRateBelowThreshold | kWallLayer | kNotFinite;
+  std::uint32_t excludeFlags = tooFewParticles | lowStrainRate | wallLayer | notFinite;
   double minStrainRate = 0.0;           // [1/s]
   double minStrainRateFraction = 1e-3;  // of the largest strain rate
   double pMin = 0.0;                    // [Pa], exclusive

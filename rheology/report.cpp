@@ -5,7 +5,8 @@
 #include <cstdio>
 #include <sstream>
 
-#include "rheology/atomicFile.hpp"
+#include "common/atomicWrite.hpp"
+#include "common/version.hpp"
 #include "rheology/flowRuleJson.hpp"
 #include "rheology/frictionLaw.hpp"
 #include "rheology/muOfI.hpp"
@@ -163,7 +164,7 @@ std::string fitMarkdown(const FitResult& f) {
 
 void writeReport(const std::filesystem::path& folder, const Report& r) {
   std::ostringstream s;
-  s << "# " << r.title << "\n\nWritten by wetgran-fit " << wetgranVersion() << ".\n\n"
+  s << "# " << r.title << "\n\nWritten by wetgran-fit " << versionString() << ".\n\n"
     << "Command: `" << r.commandLine << "`\n\nInputs:\n\n";
   for (const auto& in : r.inputs) s << "- `" << in << "`\n";
   if (!r.warnings.empty()) {
@@ -176,12 +177,12 @@ void writeReport(const std::filesystem::path& folder, const Report& r) {
   s << "## Plots\n\n";
   for (const auto& [name, svg] : r.plots) {
     s << "![" << name << "](" << name << ")\n\n";
-    writeFileAtomically(folder / name, svg);
+    common::writeTextAtomically(folder / name, svg, common::MissingFolder::create);
   }
   s << "## Files\n\n";
   for (const auto& out : r.outputs) s << "- `" << out << "`\n";
   s << "- `report.md` (this file)\n";
-  writeFileAtomically(folder / "report.md", s.str());
+  common::writeTextAtomically(folder / "report.md", s.str(), common::MissingFolder::create);
 }
 
 }  // namespace wetgran::rheology

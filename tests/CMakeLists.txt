@@ -10,6 +10,7 @@ function(wetgran_add_test name)
     DISCOVERY_TIMEOUT 60)
 endfunction()
 
+add_subdirectory(common)
 add_subdirectory(dem)
 add_subdirectory(coarse_graining)
 add_subdirectory(rheology)

@@ -9,7 +9,7 @@
 #include "dem/config/capillaryValidationConfig.hpp"
 #include "dem/interaction/ruptureDistance.hpp"
 #include "dem/interaction/willettSimple.hpp"
-#include "dem/io/atomicWrite.hpp"
+#include "common/atomicWrite.hpp"
 #include "dem/simulation/capillaryValidation.hpp"
 
 namespace wetgran::dem::app {
@@ -60,8 +60,8 @@ void capillaryValidationCommand(const std::string& configPath, const std::string
   }
   const std::string forcePath = (fs::path(outFolder) / "capillary_force.csv").string();
   const std::string rupturePath = (fs::path(outFolder) / "rupture.csv").string();
-  io::writeTextAtomically(forcePath, force.str());
-  io::writeTextAtomically(rupturePath, rupture.str());
+  common::writeTextAtomically(forcePath, force.str());
+  common::writeTextAtomically(rupturePath, rupture.str());
   out << "wrote " << forcePath << " (" << rows.size() << " rows) and " << rupturePath << std::endl;
 }
 

@@ -18,7 +18,7 @@
 #include "dem/config/capillaryValidationConfig.hpp"
 #include "dem/config/configReader.hpp"
 #include "dem/config/configWriter.hpp"
-#include "dem/core/version.hpp"
+#include "common/version.hpp"
 
 using namespace wetgran::dem;
 

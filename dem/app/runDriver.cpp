@@ -20,7 +20,7 @@
 #include "dem/coarse_graining/fieldsFile.hpp"
 #include "dem/coarse_graining/timeAverage.hpp"
 #include "dem/config/configReader.hpp"
-#include "dem/io/atomicWrite.hpp"
+#include "common/atomicWrite.hpp"
 #include "dem/io/checkpointFile.hpp"
 #include "dem/io/particleSeries.hpp"
 #include "dem/io/snapshotFile.hpp"
@@ -252,7 +252,7 @@ RunOutcome startRun(RunConfig config, const std::string& folderPath, const Drive
   fs::create_directories(folder.root);
   useThreads(config);
   config = normaliseConfig(config);  // config.toml records the thread count used
-  io::writeTextAtomically(folder.config().string(), config.sourceText);
+  common::writeTextAtomically(folder.config().string(), config.sourceText);
   Driver driver(config, folder, options, std::make_unique<Simulation>(config));
   return driver.run();
 }

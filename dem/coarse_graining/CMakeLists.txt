@@ -13,4 +13,4 @@ add_library(wetgran_coarse_graining STATIC
   fieldsCompanions.cpp)
 target_include_directories(wetgran_coarse_graining PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(wetgran_coarse_graining PUBLIC wetgran_dem Eigen3::Eigen
-                      PRIVATE hdf5::hdf5 PkgConfig::GSL)
+                      PRIVATE PkgConfig::GSL)

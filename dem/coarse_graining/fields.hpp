@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "common/fieldsLayout.hpp"
 #include "dem/coarse_graining/cellSums.hpp"
 #include "dem/coarse_graining/cylindricalBasis.hpp"
 #include "dem/coarse_graining/cylindricalGrid.hpp"
@@ -13,13 +14,13 @@
 
 namespace wetgran::dem::cg {
 
-// Flag bits of a cell (docs/file-formats.md). Flagged cells stay in the output.
-enum CellFlag : std::uint32_t {
-  tooFewParticles = 1u,  // time-averaged count below averaging.minParticles
-  lowStrainRate = 2u,    // gammadot below averaging.minStrainRate (quasi-static)
-  wallLayer = 4u,        // centre closer than averaging.wallExclusion to a wall
-  notFinite = 8u,        // some field of the cell is NaN or infinite
-};
+// Flag bits of a cell (docs/file-formats.md), declared once with the rest of the
+// fields file's layout for its writer and its reader. Flagged cells stay in the output.
+using fieldsLayout::CellFlag;
+using fieldsLayout::lowStrainRate;
+using fieldsLayout::notFinite;
+using fieldsLayout::tooFewParticles;
+using fieldsLayout::wallLayer;
 
 struct Fields {
   CylindricalGrid grid;

@@ -3,11 +3,23 @@
 #include <cmath>
 #include <sstream>
 
-#include "dem/io/atomicWrite.hpp"
+#include "common/atomicWrite.hpp"
+#include "common/fieldsLayout.hpp"
 
 namespace wetgran::dem::cg {
 
 namespace {
+namespace layout = fieldsLayout;
+namespace c = fieldsLayout::cell;
+
+// "a,b,c\n" from a layout's column list.
+template <class Columns>
+std::string header(const Columns& columns) {
+  std::string line;
+  for (const char* name : columns) line += (line.empty() ? "" : ",") + std::string(name);
+  return line + "\n";
+}
+
 // One spelling for missing values whatever the sign bit: "nan" (strtod, pandas, gnuplot
 // and std::stod all read it).
 std::ostream& putNumber(std::ostream& out, double v) { return std::isnan(v) ? out << "nan" : out << v; }
@@ -18,7 +30,7 @@ void attribute(std::ostream& out, const std::string& h5, const char* name, const
       << "        <DataItem Dimensions=\"" << n;
   if (components > 1) out << " " << components;
   out << "\" NumberType=\"" << numberType << "\" Precision=\"" << precision << "\" Format=\"HDF\">" << h5
-      << ":/cells/" << name << "</DataItem>\n"
+      << ":" << layout::cellsGroup << "/" << name << "</DataItem>\n"
       << "      </Attribute>\n";
 }
 }  // namespace
@@ -35,44 +47,44 @@ void writeFieldsXdmf(const std::string& path, const std::string& h5, const Field
       << "      <Time Value=\"" << f.timeEnd << "\"/>\n"
       << "      <Topology TopologyType=\"Quadrilateral\" NumberOfElements=\"" << n << "\">\n"
       << "        <DataItem Dimensions=\"" << n << " 4\" NumberType=\"Int\" Precision=\"4\" Format=\"HDF\">" << h5
-      << ":/xdmf/quads</DataItem>\n      </Topology>\n"
+      << ":" << layout::xdmfGroup << "/" << layout::xdmf::quads << "</DataItem>\n      </Topology>\n"
       << "      <Geometry GeometryType=\"XYZ\">\n"
       << "        <DataItem Dimensions=\"" << nodes << " 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << h5
-      << ":/xdmf/nodes</DataItem>\n      </Geometry>\n";
-  for (const char* name : {"phi", "gammadot", "tau", "p", "eta", "I", "mu", "count", "omega", "volume"})
+      << ":" << layout::xdmfGroup << "/" << layout::xdmf::nodes << "</DataItem>\n      </Geometry>\n";
+  for (const char* name : {c::phi, c::gammadot, c::tau, c::p, c::eta, c::I, c::mu, c::count, c::omega, c::volume})
     attribute(out, h5, name, "Scalar", n, 1);
-  attribute(out, h5, "flags", "Scalar", n, 1, "UInt", 4);
-  attribute(out, h5, "u", "Vector", n, 3);
-  attribute(out, h5, "sigma", "Tensor", n, 9);
-  attribute(out, h5, "sigmaKinetic", "Tensor", n, 9);
-  attribute(out, h5, "sigmaCapillary", "Tensor", n, 9);
+  attribute(out, h5, c::flags, "Scalar", n, 1, "UInt", 4);
+  attribute(out, h5, c::u, "Vector", n, 3);
+  attribute(out, h5, c::sigma, "Tensor", n, 9);
+  attribute(out, h5, c::sigmaKinetic, "Tensor", n, 9);
+  attribute(out, h5, c::sigmaCapillary, "Tensor", n, 9);
   out << "    </Grid>\n  </Domain>\n</Xdmf>\n";
-  io::writeTextAtomically(path, out.str());
+  common::writeTextAtomically(path, out.str());
 }
 
 void writeCellsCsv(const std::string& path, const Fields& f) {
   std::ostringstream out;
   out.precision(10);
   auto put = [&out](double v) -> std::ostream& { return putNumber(out, v); };
-  out << "r,z,phi,gammadot,tau,p,eta,I,mu,count,flags\n";
+  out << header(layout::tableColumns);  // r,z,phi,gammadot,tau,p,eta,I,mu,count,flags
   for (std::size_t c = 0; c < f.grid.size(); ++c) {
     for (double v : {f.r[c], f.z[c], f.phi[c], f.gammadot[c], f.tau[c], f.p[c], f.eta[c], f.I[c], f.mu[c], f.count[c]})
       put(v) << ',';
     out << f.flags[c] << '\n';
   }
-  io::writeTextAtomically(path, out.str());
+  common::writeTextAtomically(path, out.str());
 }
 
 void writeShearBandsCsv(const std::string& path, const Fields& f) {
   std::ostringstream out;
   out.precision(10);
-  out << "z,Rc,RcError,W,WError,A,AError,B,BError,rmsResidual,points,status\n";
+  out << header(layout::shearBandColumns);  // z,Rc,RcError,W,WError,A,AError,B,BError,rmsResidual,points,status
   for (const ShearBandFit& b : f.shearBands) {
     for (double v : {b.z, b.centre, b.errorCentre, b.width, b.errorWidth, b.A, b.errorA, b.B, b.errorB, b.rmsResidual})
       putNumber(out, v) << ',';
     out << b.points << ',' << static_cast<int>(b.status) << '\n';
   }
-  io::writeTextAtomically(path, out.str());
+  common::writeTextAtomically(path, out.str());
 }
 
 }  // namespace wetgran::dem::cg

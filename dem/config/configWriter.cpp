@@ -3,7 +3,7 @@
 #include <sstream>
 
 #include "dem/config/configKeys.hpp"
-#include "dem/core/version.hpp"
+#include "common/version.hpp"
 
 namespace wetgran::dem {
 

@@ -1,1 +1,1 @@
-target_sources(wetgran_dem PRIVATE version.cpp)
+# dem/core: particle arrays, snapshot records, vectors (headers only).

@@ -1,7 +1,6 @@
-# dem/io: HDF5 snapshots and checkpoints, atomic writes, VTK particle series.
+# dem/io: HDF5 snapshots and checkpoints, VTK particle series (the HDF5 layer and the
+# atomic write are common/'s).
 target_sources(wetgran_dem PRIVATE
-  atomicWrite.cpp
   checkpointFile.cpp
-  hdf5File.cpp
   particleSeries.cpp
   snapshotFile.cpp)

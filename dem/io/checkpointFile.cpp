@@ -2,11 +2,14 @@
 
 #include <stdexcept>
 
-#include "dem/core/version.hpp"
-#include "dem/io/atomicWrite.hpp"
-#include "dem/io/hdf5File.hpp"
+#include "common/version.hpp"
+#include "common/atomicWrite.hpp"
+#include "common/hdf5File.hpp"
 
 namespace wetgran::dem::io {
+
+using common::Hdf5File;
+using common::writeAtomically;
 
 namespace {
 

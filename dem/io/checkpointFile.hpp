@@ -2,7 +2,7 @@
 // HDF5 checkpoints: the complete SimulationState (dem/simulation/simulationState.hpp)
 // plus the resolved configuration text that made it, so `wetgran-dem resume RUN`
 // needs nothing but the file to continue the same trajectory bit for bit. Written
-// atomically (dem/io/atomicWrite): a kill -9 at any moment leaves either the previous
+// atomically (common/atomicWrite): a kill -9 at any moment leaves either the previous
 // checkpoint or the new one. Layout in docs/file-formats.md, "DEM run folder".
 #include <string>
 

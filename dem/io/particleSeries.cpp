@@ -8,9 +8,12 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "dem/io/atomicWrite.hpp"
+#include "common/atomicWrite.hpp"
 
 namespace wetgran::dem::io {
+
+using common::writeAtomically;
+using common::writeTextAtomically;
 
 namespace fs = std::filesystem;
 

@@ -6,7 +6,7 @@
 // angular_velocity, and omega = u_phi / r, the angular velocity of its centre about the
 // cell's z axis, with omega_over_Omega = omega / Omega: colour by it and the shear band
 // is the zone where it goes from 0 (static inner part) to 1 (rotating outer part).
-// Every file is written atomically (dem/io/atomicWrite).
+// Every file is written atomically (common/atomicWrite).
 #include <cstdint>
 #include <string>
 #include <vector>

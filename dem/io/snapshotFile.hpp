@@ -2,7 +2,7 @@
 // Per-snapshot raw data for the micro-macro transition (paper 4.1): one HDF5 file per
 // instant with the particles (positions, velocities, radii, ...) and every interacting
 // pair (total and capillary force, branch vectors, overlap). Layout in
-// docs/file-formats.md, "DEM run folder". Written atomically (dem/io/atomicWrite).
+// docs/file-formats.md, "DEM run folder". Written atomically (common/atomicWrite).
 #include <string>
 
 #include "dem/config/parameters.hpp"

@@ -6,7 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "rheology/atomicFile.hpp"
+#include "common/atomicWrite.hpp"
+#include "common/version.hpp"
 #include "rheology/cellTable.hpp"
 #include "rheology/flowRuleJson.hpp"
 #include "rheology/frictionLaw.hpp"
@@ -117,14 +118,14 @@ Inputs load(const CommonOptions& o) {
 
 std::string provenance(const CommonOptions& o, const Inputs& in) {
   std::ostringstream s;
-  s << "written by wetgran-fit " << wetgranVersion() << "\ncommand: " << o.commandLine << "\ninputs:";
+  s << "written by wetgran-fit " << versionString() << "\ncommand: " << o.commandLine << "\ninputs:";
   for (const auto& f : in.files) s << " " << f;
   return s.str();
 }
 
 nlohmann::json document(const CommonOptions& o, const Inputs& in) {
   nlohmann::json j;
-  j["wetgran"] = wetgranVersion();
+  j["wetgran"] = versionString();
   j["command"] = o.commandLine;
   j["inputs"] = in.files;
   j["source"] = in.rheometer ? "rheometer" : "dem-cells";
@@ -161,7 +162,7 @@ std::vector<std::string> rangeWarnings(const FitResult& f) {
 
 void finish(const CommonOptions& o, const Inputs& in, Report report, const nlohmann::json& json,
             const std::string& jsonName) {
-  writeFileAtomically(o.output / jsonName, json.dump(2) + "\n");
+  common::writeTextAtomically(o.output / jsonName, json.dump(2) + "\n", common::MissingFolder::create);
   report.commandLine = o.commandLine;
   report.inputs = in.files;
   report.selection = in.selection;
@@ -244,7 +245,7 @@ void runMuI(const CommonOptions& o, const MuIOptions& m) {
   opt.residual = m.residual == "mu" ? MuIResidual::kFrictionCoefficient : MuIResidual::kShearStress;
   const FitResult fit = fitMuI(in.points.I, in.points.p, in.points.tau, opt);
   const MuICoeffs coeffs = muICoeffs(o, in, fit.value("muS"), fit.value("mu2"), fit.value("I0"), fit.value("c"), &fit);
-  writeFileAtomically(o.output / "flowRule", flowRuleDictionary(coeffs, std::nullopt, provenance(o, in)));
+  common::writeTextAtomically(o.output / "flowRule", flowRuleDictionary(coeffs, std::nullopt, provenance(o, in)), common::MissingFolder::create);
   nlohmann::json j = document(o, in);
   j["fits"].push_back(fitToJson(fit));
   j["flowRule"]["muICoeffs"] = {{"muS", coeffs.muS}, {"mu2", coeffs.mu2}, {"I0", coeffs.I0},
@@ -278,7 +279,7 @@ void runFriction(const CommonOptions& o, const FrictionOptions& f) {
                        "\nconstant friction |tau| = muM p + c written as mu(I) with muS = mu2 = muM "
                        "(I0 has no effect); muM = " + std::to_string(fit.value("muM")) + " +- " +
                        std::to_string(fit.parameter("muM").standardError);
-    writeFileAtomically(o.output / "flowRule", flowRuleDictionary(coeffs, std::nullopt, text));
+    common::writeTextAtomically(o.output / "flowRule", flowRuleDictionary(coeffs, std::nullopt, text), common::MissingFolder::create);
     j["flowRule"]["muICoeffs"] = {{"muS", coeffs.muS}, {"mu2", coeffs.mu2}, {"I0", coeffs.I0},
                                   {"c", coeffs.c}, {"dP", coeffs.dP}, {"rhoP", coeffs.rhoP}};
     if (coeffs.strainRateFactor) j["flowRule"]["muICoeffs"]["strainRateFactor"] = *coeffs.strainRateFactor;
@@ -330,8 +331,8 @@ void runPowerLaw(const CommonOptions& o, const PowerLawOptions& pl) {
       coeffs.fit = &rate;
     }
     const std::string name = groups == 1 ? "flowRule" : "flowRule_pe" + levelName(in.levels[g].pe);
-    writeFileAtomically(o.output / name, flowRuleDictionary(std::nullopt, coeffs, provenance(o, in) +
-                                                                (rate.note.empty() ? "" : "\n" + rate.note)));
+    common::writeTextAtomically(o.output / name, flowRuleDictionary(std::nullopt, coeffs, provenance(o, in) +
+                                                                (rate.note.empty() ? "" : "\n" + rate.note)), common::MissingFolder::create);
     nlohmann::json rateJson = fitToJson(rate), iJson = haveI ? fitToJson(inI) : nlohmann::json();
     (inIForm ? iJson : rateJson)["flowRuleFile"] = name;
     if (in.rheometer) rateJson["pe"] = iJson["pe"] = in.levels[g].pe;
@@ -382,11 +383,11 @@ void runTable(const CommonOptions& o, const MuTableOptions& t) {
   const Inputs in = load(o);
   requireCells(in, "table");
   const MuTable table = binMuTable(in.points, t);
-  writeFileAtomically(o.output / "muTable",
+  common::writeTextAtomically(o.output / "muTable",
                       muTableDictionary(table, provenance(o, in) +
                                                    "\nI and mu from DEM cells: set strainRateFactor " +
                                                    shortNumber(o.cellsStrainRateFactor) +
-                                                   " in granularTableCoeffs (paper Eq. 16 has the 1/2)"));
+                                                   " in granularTableCoeffs (paper Eq. 16 has the 1/2)"), common::MissingFolder::create);
   nlohmann::json j = document(o, in);
   j["muTable"] = muTableToJson(table);
   Report r;
@@ -419,13 +420,13 @@ void runSynthesize(const SynthesizeOptions& s) {
   const RheometerData data =
       makePowerLawCurves(curves, {s.gammadotMin, s.gammadotMax, s.points, s.noise, s.seed});
   std::ostringstream comment;
-  comment << "SYNTHETIC flow curves made by wetgran-fit " << wetgranVersion()
+  comment << "SYNTHETIC flow curves made by wetgran-fit " << versionString()
           << " from power-law parameters, NOT measurements:\n"
           << "eta_g = K gammadot_g^-alpha (paper Eq. 2) x (1 + " << s.noise << " N(0,1)), seed " << s.seed
           << ", " << s.points << " log-spaced rates in [" << s.gammadotMin << ", " << s.gammadotMax << "] 1/s\n";
   for (const auto& c : curves) comment << "curve: K = " << c.K << ", alpha = " << c.alpha << ", p_e = " << c.pe << " Pa\n";
   if (!s.comment.empty()) comment << s.comment << "\n";
-  writeFileAtomically(s.output, rheometerCsvText(data, comment.str()));
+  common::writeTextAtomically(s.output, rheometerCsvText(data, comment.str()), common::MissingFolder::create);
   std::cout << "wrote " << s.output.string() << " (" << data.size() << " rows)\n";
 }
 

@@ -19,11 +19,12 @@ namespace {
 
 namespace cg = dem::cg;
 
-// The two stages spell the flag bits separately; they must mean the same.
-static_assert(std::uint32_t(cg::tooFewParticles) == rheology::kTooFewParticles);
-static_assert(std::uint32_t(cg::lowStrainRate) == rheology::kStrainRateBelowThreshold);
-static_assert(std::uint32_t(cg::wallLayer) == rheology::kWallLayer);
-static_assert(std::uint32_t(cg::notFinite) == rheology::kNotFinite);
+// Both stages take the flag bits from the one declaration (common/fieldsLayout.hpp);
+// they must still be the bits docs/file-formats.md documents.
+static_assert(std::uint32_t(cg::tooFewParticles) == 1u && std::uint32_t(rheology::tooFewParticles) == 1u);
+static_assert(std::uint32_t(cg::lowStrainRate) == 2u && std::uint32_t(rheology::lowStrainRate) == 2u);
+static_assert(std::uint32_t(cg::wallLayer) == 4u && std::uint32_t(rheology::wallLayer) == 4u);
+static_assert(std::uint32_t(cg::notFinite) == 8u && std::uint32_t(rheology::notFinite) == 8u);
 
 // Both NaN (an empty cell's eta, I) or equal to `relative`.
 bool agrees(double written, double read, double relative) {

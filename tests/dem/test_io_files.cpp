@@ -1,4 +1,4 @@
-// Atomic writes (dem/io/atomicWrite) and the ParaView particle series
+// Atomic writes (common/atomicWrite, as dem/io uses them) and the ParaView particle series
 // (dem/io/particleSeries): an interrupted write never damages the previous file, a
 // left-over temporary file is ignored, and omega = u_phi / r is what ParaView shows.
 #include <gtest/gtest.h>
@@ -11,7 +11,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "dem/io/atomicWrite.hpp"
+#include "common/atomicWrite.hpp"
 #include "dem/io/particleSeries.hpp"
 #include "dem/io/snapshotFile.hpp"
 
@@ -71,15 +71,15 @@ std::vector<double> readArray(const std::string& vtu, const std::string& name) {
 TEST(AtomicWrite, FailedWriteLeavesTheOldFileAndNoTemporary) {
   const fs::path folder = freshFolder("atomic");
   const std::string path = (folder / "state.txt").string();
-  io::writeTextAtomically(path, "complete old content\n");
-  EXPECT_THROW(io::writeAtomically(path,
+  wetgran::common::writeTextAtomically(path, "complete old content\n");
+  EXPECT_THROW(wetgran::common::writeAtomically(path,
                                    [](const std::string& temporary) {
                                      std::ofstream(temporary) << "half of the new";
                                      throw std::runtime_error("interrupted");
                                    }),
                std::runtime_error);
   EXPECT_EQ(slurp(path), "complete old content\n");
-  EXPECT_FALSE(fs::exists(io::temporaryPathFor(path)));
+  EXPECT_FALSE(fs::exists(wetgran::common::temporaryPathFor(path)));
   fs::remove_all(folder);
 }
 
@@ -96,7 +96,7 @@ TEST(AtomicWrite, LeftOverTemporaryFromAKilledWriterIsIgnored) {
   EXPECT_EQ(readSnapshot(path).id, s.id);
   // Temporaries are hidden and do not end in .h5, so a glob of *.h5 skips them.
   EXPECT_NE(stale.extension(), ".h5");
-  EXPECT_EQ(fs::path(io::temporaryPathFor(path)).filename().string().front(), '.');
+  EXPECT_EQ(fs::path(wetgran::common::temporaryPathFor(path)).filename().string().front(), '.');
   // The next write to the same target replaces it cleanly.
   s.time = 9.0;
   writeSnapshot(path, s, config);

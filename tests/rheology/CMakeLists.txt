@@ -10,11 +10,11 @@ wetgran_add_test(test_rheology
     test_rheometerCsv.cpp
     test_cellTable.cpp
     test_writers.cpp
-  LIBS wetgran_rheology hdf5::hdf5)
+  LIBS wetgran_rheology)
 
 # The command end to end (needs the wetgran-fit executable).
 wetgran_add_test(test_wetgran_fit
   SOURCES test_wetgranFit.cpp
-  LIBS wetgran_rheology hdf5::hdf5)
+  LIBS wetgran_rheology)
 target_compile_definitions(test_wetgran_fit PRIVATE WETGRAN_FIT_EXE="$<TARGET_FILE:wetgran-fit>")
 add_dependencies(test_wetgran_fit wetgran-fit)

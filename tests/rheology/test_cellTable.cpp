@@ -36,7 +36,7 @@ std::string asCsv(const CellTable& t) {
 TEST(CellTable, Hdf5RoundTrip) {
   TempFolder dir;
   CellTable t = fixtures::muICells({}, 50, 0.01, 41);
-  t.flags[3] = kWallLayer;
+  t.flags[3] = wallLayer;
   const auto file = dir.path() / "fields.h5";
   fixtures::writeCellTableHdf5(file, t);
   EXPECT_TRUE(isHdf5File(file));
@@ -44,7 +44,7 @@ TEST(CellTable, Hdf5RoundTrip) {
   ASSERT_EQ(back.size(), 50u);
   EXPECT_EQ(back.tau, t.tau);
   EXPECT_EQ(back.I, t.I);
-  EXPECT_EQ(back.flags[3], kWallLayer);
+  EXPECT_EQ(back.flags[3], wallLayer);
   EXPECT_DOUBLE_EQ(back.particleDiameter(), 2e-3);
   EXPECT_DOUBLE_EQ(back.particleDensity(), 2000.0);
   EXPECT_EQ(back.runs.at(0).version, "test-fixture");
@@ -103,9 +103,9 @@ TEST(CellTable, SeveralRunsMustAgreeOnTheGrain) {
 
 TEST(PointSelection, DefaultsDropFlaggedQuasiStaticAndTensileCells) {
   CellTable t = fixtures::muICells({}, 100, 0.0, 46, 0.05, 0.1, 400.0, 800.0);
-  t.flags[0] = kWallLayer;
-  t.flags[1] = kTooFewParticles;
-  t.flags[2] = kNotFinite;
+  t.flags[0] = wallLayer;
+  t.flags[1] = tooFewParticles;
+  t.flags[2] = notFinite;
   t.tau[2] = std::nan("");
   t.gammadot[3] = 1e-6;  // creeping
   t.p[4] = -2.0;         // tension
@@ -124,7 +124,7 @@ TEST(PointSelection, DefaultsDropFlaggedQuasiStaticAndTensileCells) {
 
 TEST(PointSelection, EverythingOverridable) {
   CellTable t = fixtures::muICells({}, 100, 0.0, 47);
-  t.flags[0] = kWallLayer;
+  t.flags[0] = wallLayer;
   CellSelection keepAll;
   keepAll.excludeFlags = 0;
   keepAll.minStrainRateFraction = 0.0;

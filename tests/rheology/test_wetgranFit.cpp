@@ -46,7 +46,7 @@ std::string sourceDir() {
 TEST(WetgranFit, MuIFromFieldsFile) {
   TempFolder dir;
   CellTable t = fixtures::muICells({}, 800, 0.01, 71);
-  t.flags[0] = kWallLayer;
+  t.flags[0] = wallLayer;
   t.tau[0] = 1e6;  // a wall cell far off the law: must not spoil the fit
   fixtures::writeCellTableHdf5(dir.path() / "fields.h5", t);
   const auto out = dir.path() / "out";

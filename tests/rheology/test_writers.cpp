@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "foamDictionaryParser.hpp"
-#include "rheology/atomicFile.hpp"
+#include "common/atomicWrite.hpp"
 #include "rheology/flowRuleJson.hpp"
 #include "rheology/muOfI.hpp"
 #include "rheology/muTable.hpp"
@@ -173,8 +173,8 @@ TEST(FlowRuleJson, CarriesUncertaintiesAndRange) {
 TEST(AtomicFile, WritesReplacesAndLeavesNoTemporary) {
   fixtures::TempFolder dir;
   const auto file = dir.path() / "sub" / "flowRule";
-  writeFileAtomically(file, "first");
-  writeFileAtomically(file, "second");
+  wetgran::common::writeTextAtomically(file, "first", wetgran::common::MissingFolder::create);
+  wetgran::common::writeTextAtomically(file, "second", wetgran::common::MissingFolder::create);
   std::ifstream in(file);
   std::stringstream s;
   s << in.rdbuf();
@@ -188,7 +188,7 @@ TEST(AtomicFile, WritesReplacesAndLeavesNoTemporary) {
   // A folder that cannot be created is reported with its name.
   dir.write("blocker", "x");
   try {
-    writeFileAtomically(dir.path() / "blocker" / "flowRule", "y");
+    wetgran::common::writeTextAtomically(dir.path() / "blocker" / "flowRule", "y", wetgran::common::MissingFolder::create);
     ADD_FAILURE();
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("blocker"), std::string::npos) << e.what();

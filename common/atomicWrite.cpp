@@ -1,4 +1,4 @@
-#include "dem/io/atomicWrite.hpp"
+#include "common/atomicWrite.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -9,7 +9,7 @@
 #include <fstream>
 #include <stdexcept>
 
-namespace wetgran::dem::io {
+namespace wetgran::common {
 
 namespace fs = std::filesystem;
 
@@ -28,6 +28,16 @@ void fsyncPath(const std::string& path, bool directory, const std::string& targe
   if (status != 0 && !(directory && (error == EINVAL || error == EROFS))) {
     throw std::runtime_error(target + ": cannot flush '" + path + "' to disk: " +
                              std::strerror(error));
+  }
+}
+
+void createFolderOf(const std::string& path) {
+  const fs::path folder = fs::path(path).parent_path();
+  if (folder.empty()) return;
+  std::error_code ec;
+  fs::create_directories(folder, ec);
+  if (ec) {
+    throw std::runtime_error(path + ": cannot create folder '" + folder.string() + "': " + ec.message());
   }
 }
 
@@ -53,7 +63,9 @@ void commitTemporary(const std::string& temporary, const std::string& path) {
 }
 
 void writeAtomically(const std::string& path,
-                     const std::function<void(const std::string&)>& write) {
+                     const std::function<void(const std::string&)>& write,
+                     MissingFolder missingFolder) {
+  if (missingFolder == MissingFolder::create) createFolderOf(path);
   const std::string temporary = temporaryPathFor(path);
   try {
     write(temporary);
@@ -65,13 +77,17 @@ void writeAtomically(const std::string& path,
   }
 }
 
-void writeTextAtomically(const std::string& path, const std::string& text) {
-  writeAtomically(path, [&](const std::string& temporary) {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.close();
-    if (!out) throw std::runtime_error(path + ": cannot write (disk full or folder not writable?)");
-  });
+void writeTextAtomically(const std::string& path, const std::string& text,
+                         MissingFolder missingFolder) {
+  writeAtomically(
+      path,
+      [&](const std::string& temporary) {
+        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+        out << text;
+        out.close();
+        if (!out) throw std::runtime_error(path + ": cannot write (disk full or folder not writable?)");
+      },
+      missingFolder);
 }
 
-}  // namespace wetgran::dem::io
+}  // namespace wetgran::common

@@ -1,4 +1,4 @@
-#include "dem/io/hdf5File.hpp"
+#include "common/hdf5File.hpp"
 
 #include <hdf5.h>
 
@@ -7,8 +7,9 @@
 #include <functional>
 #include <stdexcept>
 
-namespace wetgran::dem::io {
+namespace wetgran::common {
 
+using Vec3 = Eigen::Vector3d;
 static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 must be three packed doubles");
 static_assert(sizeof(hid_t) == sizeof(std::int64_t), "HDF5 >= 1.10 expected (64-bit hid_t)");
 
@@ -60,24 +61,24 @@ hid_t variableLengthString() {
 
 }  // namespace
 
-Hdf5File::Hdf5File(const std::string& path, Mode mode) : path_(path) {
+bool isHdf5File(const std::string& path) {
+  silenceHdf5ErrorStack();
+  return H5Fis_hdf5(path.c_str()) > 0;
+}
+
+Hdf5File::Hdf5File(const std::string& path, Mode mode, const std::string& shownPath)
+    : shownPath_(shownPath.empty() ? path : shownPath) {
   silenceHdf5ErrorStack();
   if (mode == Mode::create) {
     file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-    if (file_ < 0) fail("cannot create the file (is the folder writable?)");
+    if (file_ < 0) fail("cannot create the file (does its folder exist and is it writable?)");
     return;
   }
   std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) {
-    throw std::runtime_error(path + ": file does not exist");
-  }
-  if (H5Fis_hdf5(path.c_str()) <= 0) {
-    throw std::runtime_error(path + ": not an HDF5 file (empty, truncated or of another format)");
-  }
+  if (!std::filesystem::exists(path, ec)) fail("file does not exist");
+  if (H5Fis_hdf5(path.c_str()) <= 0) fail("not an HDF5 file (empty, truncated or of another format)");
   file_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (file_ < 0) {
-    throw std::runtime_error(path + ": cannot open the HDF5 file (truncated or corrupt)");
-  }
+  if (file_ < 0) fail("cannot open the HDF5 file (truncated or corrupt)");
 }
 
 Hdf5File::~Hdf5File() {
@@ -92,7 +93,7 @@ void Hdf5File::close() {
 }
 
 void Hdf5File::fail(const std::string& what) const {
-  throw std::runtime_error(path_ + ": " + what);
+  throw std::runtime_error(shownPath_ + ": " + what);
 }
 
 void Hdf5File::createGroup(const std::string& group) {
@@ -115,32 +116,45 @@ bool Hdf5File::exists(const std::string& object) const {
   return true;
 }
 
-void Hdf5File::writeRaw(const std::string& name, std::int64_t type, const void* data,
-                        std::size_t rows, std::size_t columns) {
+bool Hdf5File::hasAttribute(const std::string& object, const std::string& name) const {
+  return exists(object) && H5Aexists_by_name(file_, object.c_str(), name.c_str(), H5P_DEFAULT) > 0;
+}
+
+void Hdf5File::writeRaw(const std::string& name, std::int64_t fileType, std::int64_t memoryType,
+                        const void* data, std::size_t rows, std::size_t columns) {
   const hsize_t dims[2] = {rows, columns};
   Handle space(H5Screate_simple(columns == 1 ? 1 : 2, dims, nullptr));
-  Handle set(H5Dcreate2(file_, name.c_str(), type, space.get(), H5P_DEFAULT, H5P_DEFAULT,
+  Handle set(H5Dcreate2(file_, name.c_str(), fileType, space.get(), H5P_DEFAULT, H5P_DEFAULT,
                         H5P_DEFAULT));
   if (!set.valid()) fail("cannot create dataset '" + name + "'");
-  if (rows > 0 && H5Dwrite(set.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0) {
+  if (rows * columns > 0 &&
+      H5Dwrite(set.get(), memoryType, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0) {
     fail("cannot write dataset '" + name + "' (disk full?)");
   }
 }
 
 void Hdf5File::write(const std::string& name, const std::vector<double>& v) {
-  writeRaw(name, H5T_NATIVE_DOUBLE, v.data(), v.size(), 1);
+  writeRaw(name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, v.data(), v.size(), 1);
 }
 void Hdf5File::write(const std::string& name, const std::vector<std::uint64_t>& v) {
-  writeRaw(name, H5T_NATIVE_UINT64, v.data(), v.size(), 1);
+  writeRaw(name, H5T_STD_U64LE, H5T_NATIVE_UINT64, v.data(), v.size(), 1);
 }
 void Hdf5File::write(const std::string& name, const std::vector<std::uint32_t>& v) {
-  writeRaw(name, H5T_NATIVE_UINT32, v.data(), v.size(), 1);
+  writeRaw(name, H5T_STD_U32LE, H5T_NATIVE_UINT32, v.data(), v.size(), 1);
 }
 void Hdf5File::write(const std::string& name, const std::vector<std::uint8_t>& v) {
-  writeRaw(name, H5T_NATIVE_UINT8, v.data(), v.size(), 1);
+  writeRaw(name, H5T_STD_U8LE, H5T_NATIVE_UINT8, v.data(), v.size(), 1);
 }
 void Hdf5File::write(const std::string& name, const std::vector<Vec3>& v) {
-  writeRaw(name, H5T_NATIVE_DOUBLE, v.empty() ? nullptr : v.front().data(), v.size(), 3);
+  writeRaw(name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, v.empty() ? nullptr : v.front().data(),
+           v.size(), 3);
+}
+void Hdf5File::writeRows(const std::string& name, const std::vector<double>& v, std::size_t columns) {
+  writeRaw(name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, v.data(), v.size() / columns, columns);
+}
+void Hdf5File::writeRows(const std::string& name, const std::vector<std::int32_t>& v,
+                         std::size_t columns) {
+  writeRaw(name, H5T_STD_I32LE, H5T_NATIVE_INT32, v.data(), v.size() / columns, columns);
 }
 
 void Hdf5File::writeText(const std::string& name, const std::string& text) {
@@ -186,9 +200,10 @@ std::vector<T> fromBytes(const std::vector<unsigned char>& bytes, std::size_t co
 }
 }  // namespace
 
-std::vector<double> Hdf5File::readDoubles(const std::string& name) const {
+std::vector<double> Hdf5File::readDoubles(const std::string& name) const { return readDoubles(name, 1); }
+std::vector<double> Hdf5File::readDoubles(const std::string& name, std::size_t columns) const {
   std::vector<unsigned char> b;
-  return fromBytes<double>(b, readRaw(name, H5T_NATIVE_DOUBLE, 1, b, sizeof(double)));
+  return fromBytes<double>(b, columns * readRaw(name, H5T_NATIVE_DOUBLE, columns, b, sizeof(double)));
 }
 std::vector<std::uint64_t> Hdf5File::readUint64(const std::string& name) const {
   std::vector<unsigned char> b;
@@ -220,9 +235,10 @@ std::string readString(hid_t fileType, ReadFn read, const std::function<void()>&
     H5free_memory(pointer);
     return text;
   }
+  // Read with the stored type itself: a null-padded string that fills its size would
+  // lose its last character if converted to a null-terminated one of the same size.
   const std::size_t size = H5Tget_size(fileType);
-  Handle memType(H5Tcopy(H5T_C_S1));
-  H5Tset_size(memType.get(), size);
+  Handle memType(H5Tcopy(fileType));
   std::string text(size, '\0');
   if (read(memType.get(), text.data()) < 0) onError();
   text.resize(std::strlen(text.c_str()));
@@ -246,37 +262,40 @@ hid_t openObject(hid_t file, const std::string& object) {
 }
 }  // namespace
 
-void Hdf5File::setAttribute(const std::string& object, const std::string& name, double value) {
+void Hdf5File::writeAttribute(const std::string& object, const std::string& name,
+                              std::int64_t fileType, std::int64_t memoryType, const void* value) {
   Handle target(openObject(file_, object));
   Handle space(H5Screate(H5S_SCALAR));
-  Handle attr(H5Acreate2(target.get(), name.c_str(), H5T_NATIVE_DOUBLE, space.get(), H5P_DEFAULT,
+  Handle attr(H5Acreate2(target.get(), name.c_str(), fileType, space.get(), H5P_DEFAULT,
                          H5P_DEFAULT));
-  if (!attr.valid() || H5Awrite(attr.get(), H5T_NATIVE_DOUBLE, &value) < 0) {
+  if (!attr.valid() || H5Awrite(attr.get(), memoryType, value) < 0) {
     fail("cannot write attribute '" + name + "' of '" + object + "'");
   }
 }
 
+void Hdf5File::setAttribute(const std::string& object, const std::string& name, double value) {
+  writeAttribute(object, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &value);
+}
+
 void Hdf5File::setAttribute(const std::string& object, const std::string& name, std::int64_t value) {
-  Handle target(openObject(file_, object));
-  Handle space(H5Screate(H5S_SCALAR));
-  Handle attr(H5Acreate2(target.get(), name.c_str(), H5T_NATIVE_INT64, space.get(), H5P_DEFAULT,
-                         H5P_DEFAULT));
-  if (!attr.valid() || H5Awrite(attr.get(), H5T_NATIVE_INT64, &value) < 0) {
-    fail("cannot write attribute '" + name + "' of '" + object + "'");
-  }
+  writeAttribute(object, name, H5T_STD_I64LE, H5T_NATIVE_INT64, &value);
 }
 
 void Hdf5File::setAttribute(const std::string& object, const std::string& name,
                             const std::string& value) {
-  Handle target(openObject(file_, object));
   Handle type(variableLengthString());
-  Handle space(H5Screate(H5S_SCALAR));
-  Handle attr(H5Acreate2(target.get(), name.c_str(), type.get(), space.get(), H5P_DEFAULT,
-                         H5P_DEFAULT));
   const char* pointer = value.c_str();
-  if (!attr.valid() || H5Awrite(attr.get(), type.get(), &pointer) < 0) {
-    fail("cannot write attribute '" + name + "' of '" + object + "'");
-  }
+  writeAttribute(object, name, type.get(), type.get(), &pointer);
+}
+
+void Hdf5File::setFixedTextAttribute(const std::string& object, const std::string& name,
+                                     const std::string& value) {
+  // HDF5 has no zero-length fixed string: an empty text is stored as one null byte.
+  const std::string stored = value.empty() ? std::string(1, '\0') : value;
+  Handle type(H5Tcopy(H5T_C_S1));
+  H5Tset_size(type.get(), stored.size());
+  H5Tset_strpad(type.get(), H5T_STR_NULLPAD);
+  writeAttribute(object, name, type.get(), type.get(), stored.data());
 }
 
 namespace {
@@ -313,4 +332,4 @@ std::string Hdf5File::textAttribute(const std::string& object, const std::string
       [&] { fail("cannot read attribute '" + name + "' of '" + object + "'"); });
 }
 
-}  // namespace wetgran::dem::io
+}  // namespace wetgran::common

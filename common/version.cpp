@@ -1,4 +1,4 @@
-#include "dem/core/version.hpp"
+#include "common/version.hpp"
 
 namespace wetgran {
 

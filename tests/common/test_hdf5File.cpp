@@ -1,0 +1,90 @@
+// The shared HDF5 layer (common/hdf5File): what it writes it reads back unchanged, in
+// the types docs/file-formats.md names, and its errors name the file the user knows.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "common/hdf5File.hpp"
+
+namespace fs = std::filesystem;
+using wetgran::common::Hdf5File;
+
+namespace {
+fs::path scratch(const std::string& name) {
+  return fs::temp_directory_path() / ("wetgran-hdf5-" + std::to_string(::getpid()) + "-" + name);
+}
+}  // namespace
+
+TEST(Hdf5File, RoundTripOfEveryKind) {
+  const std::string path = scratch("all.h5").string();
+  {
+    Hdf5File f(path, Hdf5File::Mode::create);
+    f.createGroup("/g");
+    f.write("/g/d", std::vector<double>{1.5, -2.25});
+    f.write("/g/u64", std::vector<std::uint64_t>{1, 1ull << 60});
+    f.write("/g/u32", std::vector<std::uint32_t>{7, 8, 9});
+    f.write("/g/u8", std::vector<std::uint8_t>{0, 2});
+    f.write("/g/v", std::vector<Eigen::Vector3d>{{1, 2, 3}, {4, 5, 6}});
+    f.writeRows("/g/m", std::vector<double>{1, 2, 3, 4, 5, 6, 7, 8, 9}, 9);
+    f.writeRows("/g/q", std::vector<std::int32_t>{0, 1, 2, 3}, 4);
+    f.writeText("/g/t", "text");
+    f.setAttribute("/g", "x", 0.125);
+    f.setAttribute("/g", "n", std::int64_t{-3});
+    f.setAttribute("/g", "s", std::string("variable"));
+    f.setFixedTextAttribute("/g", "fixed", "exactly full");
+    f.setFixedTextAttribute("/g", "empty", "");
+    f.close();
+  }
+  EXPECT_TRUE(wetgran::common::isHdf5File(path));
+  const Hdf5File f(path, Hdf5File::Mode::read);
+  EXPECT_EQ(f.readDoubles("/g/d"), (std::vector<double>{1.5, -2.25}));
+  EXPECT_EQ(f.readUint64("/g/u64"), (std::vector<std::uint64_t>{1, 1ull << 60}));
+  EXPECT_EQ(f.readUint32("/g/u32"), (std::vector<std::uint32_t>{7, 8, 9}));
+  EXPECT_EQ(f.readDoubles("/g/u32"), (std::vector<double>{7, 8, 9}));  // converted on read
+  EXPECT_EQ(f.readUint8("/g/u8"), (std::vector<std::uint8_t>{0, 2}));
+  EXPECT_EQ(f.readVec3("/g/v").at(1), Eigen::Vector3d(4, 5, 6));
+  EXPECT_EQ(f.readDoubles("/g/m", 9).size(), 9u);
+  EXPECT_EQ(f.readText("/g/t"), "text");
+  EXPECT_EQ(f.doubleAttribute("/g", "x"), 0.125);
+  EXPECT_EQ(f.integerAttribute("/g", "n"), -3);
+  EXPECT_EQ(f.textAttribute("/g", "s"), "variable");
+  EXPECT_EQ(f.textAttribute("/g", "fixed"), "exactly full");
+  EXPECT_EQ(f.textAttribute("/g", "empty"), "");
+  EXPECT_TRUE(f.hasAttribute("/g", "x"));
+  EXPECT_FALSE(f.hasAttribute("/g", "y"));
+  EXPECT_FALSE(f.hasAttribute("/nowhere", "x"));
+  EXPECT_TRUE(f.exists("/g/d"));
+  EXPECT_FALSE(f.exists("/h/d"));
+  fs::remove(path);
+}
+
+TEST(Hdf5File, ErrorsNameTheShownFileAndTheDataset) {
+  const std::string path = scratch("temp.h5").string();
+  {
+    Hdf5File f(path, Hdf5File::Mode::create, "fields.h5");
+    f.write("/d", std::vector<double>{1.0});
+    try {
+      f.write("/d", std::vector<double>{2.0});
+      ADD_FAILURE();
+    } catch (const std::runtime_error& e) {
+      EXPECT_EQ(std::string(e.what()).rfind("fields.h5: ", 0), 0u) << e.what();
+    }
+  }
+  const Hdf5File f(path, Hdf5File::Mode::read);
+  try {
+    f.readDoubles("/missing");
+    ADD_FAILURE();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("'/missing' is missing"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(f.readDoubles("/d", 3), std::runtime_error);  // 1 column, not 3
+  fs::remove(path);
+  std::ofstream(scratch("text.h5")) << "not hdf5";
+  EXPECT_FALSE(wetgran::common::isHdf5File(scratch("text.h5").string()));
+  EXPECT_THROW(Hdf5File(scratch("text.h5").string(), Hdf5File::Mode::read), std::runtime_error);
+  EXPECT_THROW(Hdf5File(scratch("none.h5").string(), Hdf5File::Mode::read), std::runtime_error);
+  fs::remove(scratch("text.h5"));
+}
