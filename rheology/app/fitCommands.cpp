@@ -1,3 +1,5 @@
+// The subcommands of wetgran-fit that fit and write a flow rule, one function each;
+// what they share (inputs, provenance, report, warnings) is in fitInputs.
 #include "rheology/app/fitCommands.hpp"
 
 #include <cmath>
@@ -8,231 +10,20 @@
 
 #include "common/atomicWrite.hpp"
 #include "common/version.hpp"
-#include "rheology/cellTable.hpp"
-#include "rheology/flowRuleJson.hpp"
-#include "rheology/frictionLaw.hpp"
-#include "rheology/muOfI.hpp"
-#include "rheology/openFoamDictionary.hpp"
-#include "rheology/piecewisePowerLaw.hpp"
-#include "rheology/powerLaw.hpp"
-#include "rheology/report.hpp"
-#include "rheology/rheometerCsv.hpp"
-#include "rheology/svgPlot.hpp"
-#include "rheology/syntheticFlowCurve.hpp"
+#include "rheology/app/fitInputs.hpp"
+#include "rheology/fits/frictionLaw.hpp"
+#include "rheology/fits/muOfI.hpp"
+#include "rheology/fits/muTable.hpp"
+#include "rheology/fits/piecewisePowerLaw.hpp"
+#include "rheology/fits/powerLaw.hpp"
+#include "rheology/plots/fitPlots.hpp"
+#include "rheology/plots/svgPlot.hpp"
+#include "rheology/readers/rheometerCsv.hpp"
+#include "rheology/readers/syntheticFlowCurve.hpp"
+#include "rheology/writers/flowRuleJson.hpp"
+#include "rheology/writers/openFoamDictionary.hpp"
 
 namespace wetgran::rheology::app {
-namespace {
-
-// Paper section 2: F35 sand, d_P = 0.18 mm, bulk density ~1400 kg/m^3 (Eq. 3).
-constexpr double kRheometerGrainDiameter = 1.8e-4;
-constexpr double kRheometerBulkDensity = 1400.0;
-
-struct Inputs {
-  bool rheometer = false;
-  RheometerData rheo;
-  std::vector<PressureLevel> levels;
-  CellTable cells;
-  FlowPoints points;
-  std::string selection;
-  std::optional<double> diameter, density;  // for I and muICoeffs
-  std::vector<std::string> files;
-};
-
-Inputs load(const CommonOptions& o) {
-  if (o.inputs.empty()) throw std::invalid_argument("no input file given");
-  Inputs in;
-  for (const auto& f : o.inputs) {
-    in.files.push_back(f.string());
-    if (!std::filesystem::exists(f)) throw std::runtime_error("input file '" + f.string() + "' does not exist");
-  }
-  const bool firstIsRheometer = !isHdf5File(o.inputs[0]) && looksLikeRheometerCsv(o.inputs[0]);
-  if (firstIsRheometer) {
-    if (o.inputs.size() > 1) {
-      throw std::invalid_argument("give one rheometer CSV per call (one material); got " +
-                                  std::to_string(o.inputs.size()) + " inputs");
-    }
-    in.rheometer = true;
-    const RheometerData all = readRheometerCsv(o.inputs[0]);
-    // Window on the shear rate (paper Table 1: 0.4 < gammadot_g < 200 1/s); rows outside
-    // are counted and reported, not dropped silently.
-    std::size_t outside = 0;
-    for (std::size_t i = 0; i < all.size(); ++i) {
-      if (all.gammadot[i] < o.gammadotMin || all.gammadot[i] > o.gammadotMax) {
-        ++outside;
-        continue;
-      }
-      in.rheo.gammadot.push_back(all.gammadot[i]);
-      in.rheo.tau.push_back(all.tau[i]);
-      in.rheo.eta.push_back(all.eta[i]);
-      in.rheo.pe.push_back(all.pe[i]);
-      in.rheo.line.push_back(all.line[i]);
-    }
-    in.rheo.file = all.file;
-    if (in.rheo.size() == 0) {
-      throw std::invalid_argument(o.inputs[0].string() + ": no row inside the shear-rate window "
-                                  "[--gammadot-min, --gammadot-max]");
-    }
-    in.levels = groupByPressure(in.rheo, o.pressureTolerance);
-    in.diameter = o.particleDiameter.value_or(kRheometerGrainDiameter);
-    in.density = o.density.value_or(kRheometerBulkDensity);
-    in.points = rheometerPoints(in.rheo, in.levels, *in.diameter, *in.density);
-    std::ostringstream s;
-    s << in.rheo.size() << " of " << all.size() << " rows used; " << outside
-      << " outside the shear-rate window [" << o.gammadotMin << ", " << o.gammadotMax
-      << "] 1/s [--gammadot-min, --gammadot-max]\n"
-      << in.levels.size() << " pressure level(s) (rows within " << o.pressureTolerance * 100
-      << " % of p_e grouped, --pressure-tolerance):";
-    for (const auto& l : in.levels) s << " " << l.pe << " Pa (" << l.rows.size() << " rows);";
-    s << "\nI_g = gammadot_g d_P / sqrt(p_e/rho) with d_P = " << *in.diameter << " m, rho = " << *in.density
-      << " kg/m^3 [--particle-diameter, --density]";
-    in.selection = s.str();
-    return in;
-  }
-  for (const auto& f : o.inputs) {
-    if (!isHdf5File(f) && looksLikeRheometerCsv(f)) {
-      throw std::invalid_argument("'" + f.string() + "' is a rheometer CSV; it cannot be mixed with DEM cell tables");
-    }
-    CellTable t;
-    try {
-      t = readCellTable(f);
-    } catch (const std::exception& e) {
-      throw std::runtime_error(std::string(e.what()) +
-                               "\n(input is read as a DEM cell table: fields.h5 or cells.csv; a "
-                               "rheometer CSV needs the column gammadot_g[1/s], docs/rheology.md)");
-    }
-    in.cells.append(t);
-  }
-  SelectionReport report;
-  in.points = selectCells(in.cells, o.cells, report);
-  in.selection = report.describe();
-  in.diameter = o.particleDiameter;
-  in.density = o.density;
-  if (!in.diameter) {
-    try { in.diameter = in.cells.particleDiameter(); } catch (const std::exception&) {}
-  }
-  if (!in.density) {
-    try { in.density = in.cells.particleDensity(); } catch (const std::exception&) {}
-  }
-  return in;
-}
-
-std::string provenance(const CommonOptions& o, const Inputs& in) {
-  std::ostringstream s;
-  s << "written by wetgran-fit " << versionString() << "\ncommand: " << o.commandLine << "\ninputs:";
-  for (const auto& f : in.files) s << " " << f;
-  return s.str();
-}
-
-nlohmann::json document(const CommonOptions& o, const Inputs& in) {
-  nlohmann::json j;
-  j["wetgran"] = versionString();
-  j["command"] = o.commandLine;
-  j["inputs"] = in.files;
-  j["source"] = in.rheometer ? "rheometer" : "dem-cells";
-  j["selection"] = in.selection;
-  if (in.diameter) j["particleDiameter"] = *in.diameter;
-  if (in.density) j["density"] = *in.density;
-  j["fits"] = nlohmann::json::array();
-  return j;
-}
-
-// The ranges foam_solver's models accept (docs/file-formats.md): a fit outside them is
-// reported (stderr and report), and the flowRule is still written, so that the user
-// sees the numbers; the case would stop at start-up naming the key.
-std::vector<std::string> rangeWarnings(const FitResult& f) {
-  std::vector<std::string> w;
-  const auto has = [&](const char* name) {
-    for (const auto& p : f.parameters) if (p.name == name) return true;
-    return false;
-  };
-  const auto note = f.note.empty() ? std::string() : " (" + f.note + ")";
-  if (has("c") && f.value("c") < 0.0) {
-    w.push_back(f.law + note + ": fitted cohesion c = " + std::to_string(f.value("c")) +
-                " Pa < 0 is unphysical and the muI model refuses it; refit with --fix-cohesion 0");
-  }
-  if (has("muS") && (f.value("muS") < 0.0 || f.value("mu2") < f.value("muS"))) {
-    w.push_back(f.law + note + ": muS >= 0 and mu2 >= muS do not hold; the data may not span enough I");
-  }
-  if (has("muM") && f.value("muM") < 0.0) w.push_back(f.law + note + ": fitted muM < 0");
-  if ((f.law == "powerLaw" || f.law == "powerLawI") && f.value("alpha") < 0.0) {
-    w.push_back(f.law + note + ": alpha < 0 (shear thickening), outside the paper's laws");
-  }
-  return w;
-}
-
-void finish(const CommonOptions& o, const Inputs& in, Report report, const nlohmann::json& json,
-            const std::string& jsonName) {
-  common::writeTextAtomically(o.output / jsonName, json.dump(2) + "\n", common::MissingFolder::create);
-  report.commandLine = o.commandLine;
-  report.inputs = in.files;
-  report.selection = in.selection;
-  report.outputs.push_back(jsonName);
-  for (const auto& f : report.fits) {
-    for (const auto& w : rangeWarnings(f)) report.warnings.push_back(w);
-  }
-  for (const auto& w : report.warnings) std::cerr << "wetgran-fit: warning: " << w << "\n";
-  writeReport(o.output, report);
-  std::cout << in.selection << "\n";
-  for (const auto& f : report.fits) std::cout << "\n" << fitMarkdown(f);
-  std::cout << "wrote " << (o.output / "report.md").string() << " and the files it lists\n";
-}
-
-void requireCells(const Inputs& in, const std::string& command) {
-  if (in.rheometer) {
-    throw std::invalid_argument("'" + command + "' fits local DEM cells (fields.h5 or cells.csv); '" +
-                                in.files[0] + "' is a rheometer CSV: use 'powerlaw' or 'piecewise'");
-  }
-}
-
-double need(const std::optional<double>& v, const char* what, const char* option) {
-  if (!v) {
-    throw std::invalid_argument(std::string("the ") + what + " is neither in /metadata of the inputs nor given by " + option);
-  }
-  return *v;
-}
-
-std::string shortNumber(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
-// strainRateFactor of the written flow rule: 0.5 for DEM cells, none for rheometer data.
-std::optional<double> strainRateFactor(const CommonOptions& o, const Inputs& in) {
-  if (in.rheometer) return std::nullopt;
-  return o.cellsStrainRateFactor;
-}
-
-MuICoeffs muICoeffs(const CommonOptions& o, const Inputs& in, double muS, double mu2, double I0, double c,
-                    const FitResult* fit) {
-  MuICoeffs m;
-  m.muS = muS;
-  m.mu2 = mu2;
-  m.I0 = I0;
-  m.c = c;
-  m.dP = need(in.diameter, "particle diameter", "--particle-diameter");
-  m.rhoP = need(in.density, "particle density", "--density");
-  m.fit = fit;
-  m.strainRateFactor = strainRateFactor(o, in);
-  return m;
-}
-
-// The points of pressure level g (rheometer data) or all points (cells: one group).
-FlowPoints groupPoints(const Inputs& in, std::size_t g) {
-  std::vector<std::size_t> rows;
-  for (std::size_t i = 0; i < in.points.size(); ++i) {
-    if (!in.rheometer || in.points.series[i] == g) rows.push_back(i);
-  }
-  return in.points.subset(rows);
-}
-
-std::string levelName(double pe) {
-  std::ostringstream s;
-  s << std::llround(pe) << "Pa";
-  return s.str();
-}
-
-}  // namespace
 
 void runMuI(const CommonOptions& o, const MuIOptions& m) {
   const Inputs in = load(o);

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "rheology/muTable.hpp"
-#include "rheology/pointSelection.hpp"
+#include "rheology/fits/muTable.hpp"
+#include "rheology/fits/pointSelection.hpp"
 
 namespace wetgran::rheology::app {
 

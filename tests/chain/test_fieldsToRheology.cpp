@@ -11,7 +11,7 @@
 #include <filesystem>
 
 #include "dem/coarse_graining/fieldsFile.hpp"
-#include "rheology/cellTable.hpp"
+#include "rheology/readers/cellTable.hpp"
 #include "tests/coarse_graining/shearedRingFields.hpp"
 
 namespace wetgran {

@@ -7,7 +7,7 @@
 
 #include "common/fieldsLayout.hpp"
 #include "common/hdf5File.hpp"
-#include "rheology/cellTable.hpp"
+#include "rheology/readers/cellTable.hpp"
 
 namespace wetgran::rheology::fixtures {
 

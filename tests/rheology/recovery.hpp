@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "rheology/fitResult.hpp"
+#include "rheology/fits/fitResult.hpp"
 
 namespace wetgran::rheology::fixtures {
 

@@ -6,9 +6,9 @@
 #include <random>
 #include <vector>
 
-#include "rheology/cellTable.hpp"
-#include "rheology/muOfI.hpp"
-#include "rheology/muTable.hpp"
+#include "rheology/readers/cellTable.hpp"
+#include "rheology/fits/muOfI.hpp"
+#include "rheology/fits/muTable.hpp"
 
 namespace wetgran::rheology::fixtures {
 

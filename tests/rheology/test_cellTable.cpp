@@ -7,8 +7,8 @@
 #include <sstream>
 
 #include "hdf5Fixture.hpp"
-#include "rheology/cellTable.hpp"
-#include "rheology/pointSelection.hpp"
+#include "rheology/readers/cellTable.hpp"
+#include "rheology/fits/pointSelection.hpp"
 #include "syntheticData.hpp"
 #include "tempFolder.hpp"
 

@@ -5,7 +5,7 @@
 #include <limits>
 
 #include "recovery.hpp"
-#include "rheology/frictionLaw.hpp"
+#include "rheology/fits/frictionLaw.hpp"
 #include "syntheticData.hpp"
 
 using namespace wetgran::rheology;

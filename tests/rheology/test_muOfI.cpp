@@ -4,7 +4,7 @@
 #include <limits>
 
 #include "recovery.hpp"
-#include "rheology/muOfI.hpp"
+#include "rheology/fits/muOfI.hpp"
 #include "syntheticData.hpp"
 
 using namespace wetgran::rheology;

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "rheology/muOfI.hpp"
-#include "rheology/muTable.hpp"
+#include "rheology/fits/muOfI.hpp"
+#include "rheology/fits/muTable.hpp"
 #include "syntheticData.hpp"
 
 using namespace wetgran::rheology;

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "recovery.hpp"
-#include "rheology/piecewisePowerLaw.hpp"
+#include "rheology/fits/piecewisePowerLaw.hpp"
 #include "syntheticData.hpp"
 
 using namespace wetgran::rheology;

@@ -7,9 +7,9 @@
 #include <limits>
 
 #include "recovery.hpp"
-#include "rheology/powerLaw.hpp"
-#include "rheology/rheometerCsv.hpp"
-#include "rheology/syntheticFlowCurve.hpp"
+#include "rheology/fits/powerLaw.hpp"
+#include "rheology/readers/rheometerCsv.hpp"
+#include "rheology/readers/syntheticFlowCurve.hpp"
 
 using namespace wetgran::rheology;
 using fixtures::expectRecovered;

@@ -2,7 +2,7 @@
 // column) for every kind of bad input.
 #include <gtest/gtest.h>
 
-#include "rheology/rheometerCsv.hpp"
+#include "rheology/readers/rheometerCsv.hpp"
 #include "tempFolder.hpp"
 
 using namespace wetgran::rheology;

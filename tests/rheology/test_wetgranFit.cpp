@@ -8,7 +8,7 @@
 
 #include "foamDictionaryParser.hpp"
 #include "hdf5Fixture.hpp"
-#include "rheology/flowRuleJson.hpp"
+#include "rheology/writers/flowRuleJson.hpp"
 #include "syntheticData.hpp"
 #include "tempFolder.hpp"
 

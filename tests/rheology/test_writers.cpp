@@ -8,11 +8,11 @@
 
 #include "foamDictionaryParser.hpp"
 #include "common/atomicWrite.hpp"
-#include "rheology/flowRuleJson.hpp"
-#include "rheology/muOfI.hpp"
-#include "rheology/muTable.hpp"
-#include "rheology/openFoamDictionary.hpp"
-#include "rheology/powerLaw.hpp"
+#include "rheology/writers/flowRuleJson.hpp"
+#include "rheology/fits/muOfI.hpp"
+#include "rheology/fits/muTable.hpp"
+#include "rheology/writers/openFoamDictionary.hpp"
+#include "rheology/fits/powerLaw.hpp"
 #include "syntheticData.hpp"
 #include "tempFolder.hpp"
 

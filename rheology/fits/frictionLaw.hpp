@@ -1,0 +1,30 @@
+#pragma once
+// Macroscopic friction and cohesion (paper Fig. 10): |tau| = mu_m p + c, a straight
+// line through the (p, |tau|) cloud of the flowing cells, fitted by linear least
+// squares in |tau| (Eigen). Dry material: c fixed at 0 (paper: mu_m = 0.14 for
+// mu_C = 0.01); wet material: c > 0 (paper: c ≈ 5 Pa). The pressure window is chosen
+// by the point selection (pointSelection.hpp), since the wet data fall below the line
+// for p < 100 Pa.
+#include <optional>
+#include <vector>
+
+#include "rheology/fits/fitResult.hpp"
+#include "rheology/fits/flowRules.hpp"
+
+namespace wetgran::rheology {
+
+inline double frictionLaw(double p, double muM, double cohesion) { return muM * p + cohesion; }
+
+struct FrictionFitOptions {
+  std::optional<double> fixedCohesion;  // [Pa]; e.g. 0 for dry material
+};
+
+// Parameters "muM" and "c" [Pa]. Throws std::invalid_argument on too few points,
+// non-finite values, negative pressure or |tau|, or constant pressure.
+FitResult fitFrictionLaw(const std::vector<double>& p, const std::vector<double>& tau,
+                         const FrictionFitOptions& options = {});
+
+// Its row of the flow-rule table.
+extern const FlowRule frictionFlowRule;
+
+}  // namespace wetgran::rheology

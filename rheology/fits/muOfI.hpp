@@ -1,0 +1,40 @@
+#pragma once
+// Local mu(I) rheology with cohesion: |tau| = mu(I) p + c, with
+//   mu(I) = mu_s + (mu_2 - mu_s) / (I_0/I + 1)        (Jop, Forterre, Pouliquen 2006)
+// and I = gammadot d_P / sqrt(p/rho_P) (paper Eq. 20). Fitted by Levenberg-Marquardt
+// (GSL) in (mu_s, mu_2, ln I_0, c): ln I_0 keeps I_0 > 0 without a constraint. The
+// start comes from a scan over I_0, where the model is linear in the other three.
+#include <optional>
+#include <vector>
+
+#include "rheology/fits/fitResult.hpp"
+#include "rheology/fits/flowRules.hpp"
+
+namespace wetgran::rheology {
+
+inline double muOfI(double I, double muS, double mu2, double I0) {
+  return muS + (mu2 - muS) / (I0 / I + 1.0);
+}
+
+enum class MuIResidual {
+  // r = |tau|/p - mu(I) - c/p: every cell counts alike, whatever its pressure; the
+  // default, because the high-I cells are the low-p ones near the free surface.
+  kFrictionCoefficient,
+  // r = |tau| - mu(I) p - c: ordinary least squares in |tau|, dominated by deep cells.
+  kShearStress,
+};
+
+struct MuIFitOptions {
+  std::optional<double> fixedCohesion;  // [Pa]; 0 for dry material
+  MuIResidual residual = MuIResidual::kFrictionCoefficient;
+};
+
+// Parameters "muS", "mu2", "I0", "c" [Pa]. Throws std::invalid_argument on too few
+// points, non-finite values, p <= 0, I <= 0, or data that do not determine the law.
+FitResult fitMuI(const std::vector<double>& I, const std::vector<double>& p,
+                 const std::vector<double>& tau, const MuIFitOptions& options = {});
+
+// Its row of the flow-rule table.
+extern const FlowRule muIFlowRule;
+
+}  // namespace wetgran::rheology

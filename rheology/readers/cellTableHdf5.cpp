@@ -1,0 +1,75 @@
+// Reader of fields.h5 (docs/file-formats.md): the 1-D datasets /cells/<column> of
+// equal length, and the attributes of /metadata (a group or a dataset). Names and flag
+// bits are the writer's own (common/fieldsLayout.hpp); the HDF5 layer is common/'s.
+#include <stdexcept>
+
+#include "common/fieldsLayout.hpp"
+#include "common/hdf5File.hpp"
+#include "rheology/readers/cellTable.hpp"
+
+namespace wetgran::rheology {
+namespace {
+
+using common::Hdf5File;
+namespace layout = fieldsLayout;
+
+// An optional number attribute: absent or unreadable is "not given".
+std::optional<double> readNumberAttribute(const Hdf5File& file, const char* name) {
+  if (!file.hasAttribute(layout::metadataGroup, name)) return std::nullopt;
+  try {
+    return file.doubleAttribute(layout::metadataGroup, name);
+  } catch (const std::runtime_error&) {
+    return std::nullopt;
+  }
+}
+
+std::string readStringAttribute(const Hdf5File& file, const char* name) {
+  if (!file.hasAttribute(layout::metadataGroup, name)) return "";
+  try {
+    return file.textAttribute(layout::metadataGroup, name);
+  } catch (const std::runtime_error&) {
+    return "";
+  }
+}
+
+}  // namespace
+
+bool isHdf5File(const std::filesystem::path& file) { return common::isHdf5File(file.string()); }
+
+CellTable readCellTableHdf5(const std::filesystem::path& file) {
+  const std::string fileName = file.string();
+  const Hdf5File h5(fileName, Hdf5File::Mode::read);
+
+  CellTable t;
+  std::vector<double>* columns[] = {&t.r,  &t.z,   &t.phi, &t.gammadot, &t.tau,  &t.p,
+                                    &t.eta, &t.I, &t.mu,  &t.count};
+  const auto& names = layout::tableColumns;
+  const auto path = [](const char* name) { return layout::in(layout::cellsGroup, name); };
+  for (std::size_t k = 0; k < 10; ++k) *columns[k] = h5.readDoubles(path(names[k]));
+  t.flags = h5.readUint32(path(layout::cell::flags));
+  const std::size_t n = t.r.size();
+  for (std::size_t k = 0; k < 10; ++k) {
+    if (columns[k]->size() != n) {
+      throw std::runtime_error(fileName + ": dataset '" + path(names[k]) + "' has " +
+                               std::to_string(columns[k]->size()) + " entries, '/cells/r' has " +
+                               std::to_string(n));
+    }
+  }
+  if (t.flags.size() != n) {
+    throw std::runtime_error(fileName + ": dataset '/cells/flags' has " +
+                             std::to_string(t.flags.size()) + " entries, '/cells/r' has " +
+                             std::to_string(n));
+  }
+  t.run.assign(n, 0);
+
+  CellTable::Run run;
+  run.file = file;
+  namespace m = layout::metadata;
+  run.particleDiameter = readNumberAttribute(h5, m::particleDiameter);
+  run.particleDensity = readNumberAttribute(h5, m::particleDensity);
+  run.version = readStringAttribute(h5, m::version);
+  t.runs.push_back(run);
+  return t;
+}
+
+}  // namespace wetgran::rheology

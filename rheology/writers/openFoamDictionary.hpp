@@ -1,0 +1,44 @@
+#pragma once
+// Writers of the dictionaries the foam_solver models read (docs/file-formats.md,
+// "Flow rules"): `flowRule` with muICoeffs and/or granularPowerLawCoeffs, and
+// `muTable`. Dimensioned entries carry OpenFOAM dimension sets
+// [kg m s K mol A cd], so a unit mistake fails at start-up of the case.
+#include <optional>
+#include <string>
+
+#include "rheology/fits/fitResult.hpp"
+#include "rheology/fits/muTable.hpp"
+
+namespace wetgran::rheology {
+
+struct MuICoeffs {
+  double muS = 0.0, mu2 = 0.0, I0 = 0.0;
+  double c = 0.0;     // cohesion [Pa]
+  double dP = 0.0;    // grain diameter [m]
+  double rhoP = 0.0;  // density in I [kg/m^3]
+  const FitResult* fit = nullptr;  // for the ± comments, optional
+  // Fitted to DEM cells: 0.5, since the cells' strain rate (paper Eq. 16) is half of
+  // OpenFOAM's sqrt(2)|symm(grad U)| (docs/file-formats.md, "How foam_solver reads
+  // them"); unset (model default 1) for rheometer data.
+  std::optional<double> strainRateFactor;
+};
+
+struct GranularPowerLawCoeffs {
+  double K = 0.0;            // [Pa s] at gammaDotRef (or at IRef)
+  double alpha = 0.0;
+  double gammaDotRef = 1.0;  // [1/s]
+  const FitResult* fit = nullptr;
+  // `variable I;`: eta = K (I/IRef)^-alpha, with dP and rhoP for I (paper Fig. 3, 11-12).
+  bool inI = false;
+  double IRef = 1.0, dP = 0.0, rhoP = 0.0;
+  std::optional<double> strainRateFactor;  // as in MuICoeffs
+};
+
+// `provenance`: comment lines (command, inputs, version) put under the header.
+std::string flowRuleDictionary(const std::optional<MuICoeffs>& muI,
+                               const std::optional<GranularPowerLawCoeffs>& powerLaw,
+                               const std::string& provenance);
+
+std::string muTableDictionary(const MuTable& table, const std::string& provenance);
+
+}  // namespace wetgran::rheology
