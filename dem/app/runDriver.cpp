@@ -172,7 +172,7 @@ class Driver {
     if (due.vtk) {
       // The last state of the shear reports Omega = 0 (walls stopped); ParaView's
       // omega_over_Omega should still compare with the Omega that made it.
-      if (sim_->phase() == Phase::done) snap.angularVelocity = 2.0 * M_PI * config_.cell.rotationFrequency;
+      if (sim_->phase() == Phase::done) snap.wallAngularVelocity = 2.0 * M_PI * config_.cell.rotationFrequency;
       series_.write(snap, sim_->step());
     }
   }

@@ -23,20 +23,16 @@ struct ContactRecord {
   double overlap = 0.0;  // delta (Eq. 7); negative = bridge gap s = -delta
 };
 
-struct Snapshot {
-  double time = 0.0;           // simulated time [s]
-  double shearTime = 0.0;      // time since the shear phase started [s]
-  double angularVelocity = 0;  // Omega of the rotating walls [rad/s]
-  std::vector<std::uint64_t> id;
-  std::vector<Mobility> mobility;
-  std::vector<double> radius;
-  std::vector<double> mass;
-  std::vector<Vec3> position;
-  std::vector<Vec3> velocity;
-  std::vector<Vec3> angularVelocityOfParticle;
+// The particle arrays are the engine's own struct (Particles), not a copy of its field
+// list: a snapshot is the particles at one instant plus when it was and the pairs.
+// A snapshot file stores the columns dem/io/particleColumns marks for snapshots (id,
+// mobility, radius, mass, position, velocity, angularVelocity); the others (inertia,
+// force, torque) are empty in a snapshot read back from a file.
+struct Snapshot : Particles {
+  double time = 0.0;              // simulated time [s]
+  double shearTime = 0.0;         // time since the shear phase started [s]
+  double wallAngularVelocity = 0; // Omega of the rotating walls [rad/s]
   std::vector<ContactRecord> contacts;
-
-  std::size_t size() const { return id.size(); }
 };
 
 }  // namespace wetgran::dem

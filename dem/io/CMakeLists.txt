@@ -2,5 +2,6 @@
 # atomic write are common/'s).
 target_sources(wetgran_dem PRIVATE
   checkpointFile.cpp
+  particleColumns.cpp
   particleSeries.cpp
   snapshotFile.cpp)

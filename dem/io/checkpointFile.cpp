@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "common/version.hpp"
+#include "dem/io/particleColumns.hpp"
 #include "common/atomicWrite.hpp"
 #include "common/hdf5File.hpp"
 
@@ -25,11 +26,7 @@ template <class T>
 std::vector<T> readColumn(const Hdf5File& file, const std::string& name, std::size_t rows,
                           std::vector<T> (Hdf5File::*read)(const std::string&) const) {
   std::vector<T> values = (file.*read)(name);
-  if (values.size() != rows) {
-    throw std::runtime_error(file.path() + ": dataset '" + name + "' has " +
-                             std::to_string(values.size()) + " rows, expected " +
-                             std::to_string(rows) + " (corrupt checkpoint)");
-  }
+  requireRows(file, name, values.size(), rows, ParticleFile::checkpoint);
   return values;
 }
 
@@ -59,19 +56,7 @@ void writeCheckpoint(const std::string& path, const SimulationState& state, cons
     file.write("/state/neighbourReference", state.neighbourReference);
 
     file.createGroup("/particles");
-    file.write("/particles/id", p.id);
-    std::vector<std::uint8_t> mobility;
-    mobility.reserve(p.size());
-    for (Mobility m : p.mobility) mobility.push_back(static_cast<std::uint8_t>(m));
-    file.write("/particles/mobility", mobility);
-    file.write("/particles/radius", p.radius);
-    file.write("/particles/mass", p.mass);
-    file.write("/particles/inertia", p.inertia);
-    file.write("/particles/position", p.position);
-    file.write("/particles/velocity", p.velocity);
-    file.write("/particles/angularVelocity", p.angularVelocity);
-    file.write("/particles/force", p.force);
-    file.write("/particles/torque", p.torque);
+    writeParticleColumns(file, p, ParticleFile::checkpoint);
 
     const auto& h = state.histories;
     file.createGroup("/histories");
@@ -124,23 +109,7 @@ Checkpoint readCheckpoint(const std::string& path) {
   s.stepsSinceResort = file.integerAttribute("/state", "stepsSinceResort");
   s.neighbourReference = file.readVec3("/state/neighbourReference");
 
-  Particles& p = s.particles;
-  p.id = file.readUint64("/particles/id");
-  const std::size_t n = p.id.size();
-  for (std::uint8_t m : readColumn(file, "/particles/mobility", n, &Hdf5File::readUint8)) {
-    if (m > static_cast<std::uint8_t>(Mobility::rotatingWall)) {
-      throw std::runtime_error(path + ": /particles/mobility holds unknown value " + std::to_string(m));
-    }
-    p.mobility.push_back(static_cast<Mobility>(m));
-  }
-  p.radius = readColumn(file, "/particles/radius", n, &Hdf5File::readDoubles);
-  p.mass = readColumn(file, "/particles/mass", n, &Hdf5File::readDoubles);
-  p.inertia = readColumn(file, "/particles/inertia", n, &Hdf5File::readDoubles);
-  p.position = readColumn(file, "/particles/position", n, &Hdf5File::readVec3);
-  p.velocity = readColumn(file, "/particles/velocity", n, &Hdf5File::readVec3);
-  p.angularVelocity = readColumn(file, "/particles/angularVelocity", n, &Hdf5File::readVec3);
-  p.force = readColumn(file, "/particles/force", n, &Hdf5File::readVec3);
-  p.torque = readColumn(file, "/particles/torque", n, &Hdf5File::readVec3);
+  readParticleColumns(file, s.particles, ParticleFile::checkpoint);
 
   const auto idLow = file.readUint64("/histories/idLow");
   const std::size_t m = idLow.size();

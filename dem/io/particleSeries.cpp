@@ -78,7 +78,7 @@ void writeParticleVtu(const std::string& path, const Snapshot& s) {
     const Vec3& v = s.velocity[k];
     const double r2 = x.x() * x.x() + x.y() * x.y();
     omega[k] = r2 > 0.0 ? (x.x() * v.y() - x.y() * v.x()) / r2 : 0.0;
-    omegaRatio[k] = s.angularVelocity != 0.0 ? omega[k] / s.angularVelocity : 0.0;
+    omegaRatio[k] = s.wallAngularVelocity != 0.0 ? omega[k] / s.wallAngularVelocity : 0.0;
   }
   std::vector<std::int64_t> connectivity(n), offsets(n);
   for (std::size_t k = 0; k < n; ++k) {
@@ -99,7 +99,7 @@ void writeParticleVtu(const std::string& path, const Snapshot& s) {
       << "      <DataArray type=\"Float64\" Name=\"ShearTime\" NumberOfTuples=\"1\" format=\"ascii\">"
       << number(s.shearTime) << "</DataArray>\n"
       << "      <DataArray type=\"Float64\" Name=\"Omega\" NumberOfTuples=\"1\" format=\"ascii\">"
-      << number(s.angularVelocity) << "</DataArray>\n"
+      << number(s.wallAngularVelocity) << "</DataArray>\n"
       << "    </FieldData>\n"
       << "    <Piece NumberOfPoints=\"" << n << "\" NumberOfCells=\"" << n << "\">\n"
       << "      <PointData Scalars=\"omega_over_Omega\" Vectors=\"velocity\">\n";
@@ -107,7 +107,7 @@ void writeParticleVtu(const std::string& path, const Snapshot& s) {
       << arrayTag("UInt8", "mobility", 1, data.add(mobility))
       << arrayTag("Float64", "radius", 1, data.add(s.radius))
       << arrayTag("Float64", "velocity", 3, data.add(flatten(s.velocity)))
-      << arrayTag("Float64", "angular_velocity", 3, data.add(flatten(s.angularVelocityOfParticle)))
+      << arrayTag("Float64", "angular_velocity", 3, data.add(flatten(s.angularVelocity)))
       << arrayTag("Float64", "omega", 1, data.add(omega))
       << arrayTag("Float64", "omega_over_Omega", 1, data.add(omegaRatio));
   xml << "      </PointData>\n      <Points>\n"

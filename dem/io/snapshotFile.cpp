@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "common/version.hpp"
+#include "dem/io/particleColumns.hpp"
 #include "common/atomicWrite.hpp"
 #include "common/hdf5File.hpp"
 
@@ -24,11 +25,7 @@ std::vector<T> column(const std::vector<ContactRecord>& contacts, Get get) {
 
 void requireLength(const Hdf5File& file, const std::string& name, std::size_t actual,
                    std::size_t expected) {
-  if (actual != expected) {
-    throw std::runtime_error(file.path() + ": dataset '" + name + "' has " +
-                             std::to_string(actual) + " rows, expected " +
-                             std::to_string(expected) + " (corrupt snapshot)");
-  }
+  requireRows(file, name, actual, expected, ParticleFile::snapshot);
 }
 
 }  // namespace
@@ -36,8 +33,7 @@ void requireLength(const Hdf5File& file, const std::string& name, std::size_t ac
 void writeSnapshot(const std::string& path, const Snapshot& s, const RunConfig& config) {
   const std::size_t n = s.size();
   if (s.mobility.size() != n || s.radius.size() != n || s.mass.size() != n ||
-      s.position.size() != n || s.velocity.size() != n ||
-      s.angularVelocityOfParticle.size() != n) {
+      s.position.size() != n || s.velocity.size() != n || s.angularVelocity.size() != n) {
     throw std::invalid_argument(path + ": snapshot arrays differ in length, nothing written");
   }
   writeAtomically(path, [&](const std::string& temporary) {
@@ -46,7 +42,7 @@ void writeSnapshot(const std::string& path, const Snapshot& s, const RunConfig& 
     file.setAttribute("/", "formatVersion", std::int64_t{snapshotFormatVersion});
     file.setAttribute("/", "time", s.time);
     file.setAttribute("/", "shearTime", s.shearTime);
-    file.setAttribute("/", "angularVelocity", s.angularVelocity);
+    file.setAttribute("/", "angularVelocity", s.wallAngularVelocity);
 
     file.createGroup("/metadata");
     file.setAttribute("/metadata", "version", versionString());
@@ -56,15 +52,7 @@ void writeSnapshot(const std::string& path, const Snapshot& s, const RunConfig& 
     file.writeText("/metadata/config", config.sourceText);
 
     file.createGroup("/particles");
-    file.write("/particles/id", s.id);
-    std::vector<std::uint8_t> mobility(n);
-    for (std::size_t k = 0; k < n; ++k) mobility[k] = static_cast<std::uint8_t>(s.mobility[k]);
-    file.write("/particles/mobility", mobility);
-    file.write("/particles/radius", s.radius);
-    file.write("/particles/mass", s.mass);
-    file.write("/particles/position", s.position);
-    file.write("/particles/velocity", s.velocity);
-    file.write("/particles/angularVelocity", s.angularVelocityOfParticle);
+    writeParticleColumns(file, s, ParticleFile::snapshot);
 
     const auto& c = s.contacts;
     file.createGroup("/contacts");
@@ -101,30 +89,10 @@ Snapshot readSnapshot(const std::string& path) {
   Snapshot s;
   s.time = file.doubleAttribute("/", "time");
   s.shearTime = file.doubleAttribute("/", "shearTime");
-  s.angularVelocity = file.doubleAttribute("/", "angularVelocity");
+  s.wallAngularVelocity = file.doubleAttribute("/", "angularVelocity");
 
-  s.id = file.readUint64("/particles/id");
-  const std::size_t n = s.id.size();
-  const std::vector<std::uint8_t> mobility = file.readUint8("/particles/mobility");
-  requireLength(file, "/particles/mobility", mobility.size(), n);
-  s.mobility.reserve(n);
-  for (std::uint8_t m : mobility) {
-    if (m > static_cast<std::uint8_t>(Mobility::rotatingWall)) {
-      throw std::runtime_error(path + ": /particles/mobility holds unknown value " +
-                               std::to_string(m));
-    }
-    s.mobility.push_back(static_cast<Mobility>(m));
-  }
-  s.radius = file.readDoubles("/particles/radius");
-  requireLength(file, "/particles/radius", s.radius.size(), n);
-  s.mass = file.readDoubles("/particles/mass");
-  requireLength(file, "/particles/mass", s.mass.size(), n);
-  s.position = file.readVec3("/particles/position");
-  requireLength(file, "/particles/position", s.position.size(), n);
-  s.velocity = file.readVec3("/particles/velocity");
-  requireLength(file, "/particles/velocity", s.velocity.size(), n);
-  s.angularVelocityOfParticle = file.readVec3("/particles/angularVelocity");
-  requireLength(file, "/particles/angularVelocity", s.angularVelocityOfParticle.size(), n);
+  readParticleColumns(file, s, ParticleFile::snapshot);
+  const std::size_t n = s.size();
 
   const auto i = file.readUint32("/contacts/i");
   const std::size_t m = i.size();

@@ -202,14 +202,14 @@ Snapshot Simulation::snapshot() const {
   s.shearTime = 0.0;
   if (m.phase == Phase::shear) s.shearTime = m.dem->time() - m.phaseStart;
   if (m.phase == Phase::done) s.shearTime = m.config.protocol.shearDuration;
-  s.angularVelocity = m.phase == Phase::shear ? m.omega() : 0.0;
+  s.wallAngularVelocity = m.phase == Phase::shear ? m.omega() : 0.0;
   s.id = p.id;
   s.mobility = p.mobility;
   s.radius = p.radius;
   s.mass = p.mass;
   s.position = p.position;
   s.velocity = p.velocity;
-  s.angularVelocityOfParticle = p.angularVelocity;
+  s.angularVelocity = p.angularVelocity;
   s.contacts = m.dem->contacts();
   return s;
 }

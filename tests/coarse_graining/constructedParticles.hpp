@@ -44,7 +44,7 @@ inline std::uint32_t addParticle(Snapshot& s, const Vec3& x, const Vec3& v, doub
   s.mass.push_back(mass);
   s.position.push_back(x);
   s.velocity.push_back(v);
-  s.angularVelocityOfParticle.push_back(Vec3::Zero());
+  s.angularVelocity.push_back(Vec3::Zero());
   return static_cast<std::uint32_t>(s.id.size() - 1);
 }
 

@@ -34,7 +34,7 @@ Snapshot rotatingRing(double omega) {
   Snapshot s;
   s.time = 3.25;
   s.shearTime = 1.25;
-  s.angularVelocity = omega;
+  s.wallAngularVelocity = omega;
   const double radii[] = {0.02, 0.05, 0.08, 0.1};
   for (int k = 0; k < 4; ++k) {
     const double phi = 0.3 * k;
@@ -47,7 +47,7 @@ Snapshot rotatingRing(double omega) {
     const Vec3 tangential(-std::sin(phi), std::cos(phi), 0.0);
     const Vec3 radial(std::cos(phi), std::sin(phi), 0.0);
     s.velocity.push_back(k == 3 ? Vec3(0.5 * radial) : Vec3(omega * r * tangential));
-    s.angularVelocityOfParticle.emplace_back(0.0, 0.0, k);
+    s.angularVelocity.emplace_back(0.0, 0.0, k);
   }
   return s;
 }

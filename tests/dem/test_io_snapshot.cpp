@@ -24,7 +24,7 @@ Snapshot randomSnapshot(std::size_t n, std::size_t m) {
   Snapshot s;
   s.time = 1.2345678901234567;
   s.shearTime = 0.1 + 1e-17;
-  s.angularVelocity = 2.0 * 3.141592653589793 * 0.01;
+  s.wallAngularVelocity = 2.0 * 3.141592653589793 * 0.01;
   for (std::size_t k = 0; k < n; ++k) {
     s.id.push_back(1000 + 3 * k);
     s.mobility.push_back(static_cast<Mobility>(k % 3));
@@ -32,7 +32,7 @@ Snapshot randomSnapshot(std::size_t n, std::size_t m) {
     s.mass.push_back(8.378e-6 * (1.0 + 0.1 * u(rng)));
     s.position.push_back(vec());
     s.velocity.push_back(vec());
-    s.angularVelocityOfParticle.push_back(vec());
+    s.angularVelocity.push_back(vec());
   }
   for (std::size_t k = 0; k < m; ++k) {
     ContactRecord c;
@@ -66,7 +66,7 @@ TEST(SnapshotFile, RoundTripIsBitExact) {
 
   EXPECT_EQ(read.time, written.time);
   EXPECT_EQ(read.shearTime, written.shearTime);
-  EXPECT_EQ(read.angularVelocity, written.angularVelocity);
+  EXPECT_EQ(read.wallAngularVelocity, written.wallAngularVelocity);
   EXPECT_EQ(read.id, written.id);
   EXPECT_EQ(read.mobility, written.mobility);
   EXPECT_EQ(read.radius, written.radius);
@@ -75,7 +75,7 @@ TEST(SnapshotFile, RoundTripIsBitExact) {
   for (std::size_t k = 0; k < written.size(); ++k) {
     EXPECT_EQ(read.position[k], written.position[k]);
     EXPECT_EQ(read.velocity[k], written.velocity[k]);
-    EXPECT_EQ(read.angularVelocityOfParticle[k], written.angularVelocityOfParticle[k]);
+    EXPECT_EQ(read.angularVelocity[k], written.angularVelocity[k]);
   }
   ASSERT_EQ(read.contacts.size(), written.contacts.size());
   for (std::size_t k = 0; k < written.contacts.size(); ++k) {
