@@ -7,14 +7,14 @@ namespace wetgran::bench {
 PeerSlab makePeerSlab(const PeerPacking& packing, const PeerParameters& peer) {
   PeerSlab slab;
   dem::DemSettings& s = slab.settings;
-  s.contact.normalStiffness = peer.normalStiffness;
-  s.contact.tangentialStiffness = peer.tangentialStiffness;
-  s.contact.normalDamping = peer.normalDamping;
-  s.contact.tangentialDamping = peer.tangentialDamping;
-  s.contact.frictionCoefficient = peer.frictionCoefficient;
+  s.contact.normal.stiffness = peer.normalStiffness;
+  s.contact.tangential.stiffness = peer.tangentialStiffness;
+  s.contact.normal.damping = peer.normalDamping;
+  s.contact.tangential.damping = peer.tangentialDamping;
+  s.contact.tangential.friction = peer.frictionCoefficient;
   // LIGGGHTS' hooke/stiffness has neither rolling nor torsion resistance, nor cohesion.
-  s.contact.rollingStiffness = 0.0;
-  s.contact.torsionStiffness = 0.0;
+  s.contact.rolling.stiffness = 0.0;
+  s.contact.torsion.stiffness = 0.0;
   s.capillary.law = dem::CapillaryLaw::none;
   s.gravity = dem::Vec3(0.0, 0.0, -peer.gravity);
   s.timeStep = peer.timeStep;

@@ -23,14 +23,14 @@ void capillaryValidationCommand(const std::string& configPath, const std::string
   const std::vector<CapillaryValidationRow> rows = runCapillaryValidation(setup);
   fs::create_directories(outFolder);
 
-  const double cosTheta = std::cos(setup.contactAngleDeg * M_PI / 180.0);
+  const double cosTheta = std::cos(setup.contactAngle);
   std::ostringstream force, rupture;
   force << "bridge_volume_nl,time_s,gap_mm,force_N,eq11_force_N,bridge_intact\n";
   rupture << "bridge_volume_nl,rupture_gap_mm,eq12_s_crit_mm,row_spacing_mm\n";
   char line[256];
   const double rowSpacing = setup.separationSpeed * setup.timeStep * setup.rowInterval;
   out << "capillary validation: R = " << setup.radius * 1e3 << " mm, gamma = " << setup.surfaceTension
-      << " N/m, theta = " << setup.contactAngleDeg << " deg, " << setup.separationSpeed * 1e3
+      << " N/m, theta = " << setup.contactAngle * 180.0 / M_PI << " deg, " << setup.separationSpeed * 1e3
       << " mm/s\n";
   for (double volume : setup.bridgeVolumes) {
     double ruptureGap = NAN;
@@ -48,7 +48,7 @@ void capillaryValidationCommand(const std::string& configPath, const std::string
                     r.gap * 1e3, r.force, reference, r.bridgeIntact ? 1 : 0);
       force << line;
     }
-    const double sCrit = ruptureDistance(setup.radius, volume, setup.contactAngleDeg * M_PI / 180.0);
+    const double sCrit = ruptureDistance(setup.radius, volume, setup.contactAngle);
     std::snprintf(line, sizeof line, "%.6g,%.9g,%.9g,%.6g\n", volume * 1e12, ruptureGap * 1e3,
                   sCrit * 1e3, rowSpacing * 1e3);
     rupture << line;

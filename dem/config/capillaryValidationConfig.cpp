@@ -1,6 +1,7 @@
 #include "dem/config/capillaryValidationConfig.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <functional>
 #include <sstream>
@@ -29,7 +30,7 @@ const std::vector<NumberKey>& numberKeys() {
       {"radius_mm", "mm", 1e-3, 0, 1000, false, "R, radius of both spheres", [](S& s) -> double& { return s.radius; }},
       {"surface_tension", "N/m", 1, 0, 1, false, "gamma", [](S& s) -> double& { return s.surfaceTension; }},
       {"contact_angle_deg", "degree", 1, 0, 90, true, "theta",
-       [](S& s) -> double& { return s.contactAngleDeg; }},
+       [](S& s) -> double& { return s.contactAngle; }},
       {"separation_speed_mm_per_s", "mm/s", 1e-3, 0, 1e6, false, "speed at which the spheres are pulled apart",
        [](S& s) -> double& { return s.separationSpeed; }},
       {"time_step_s", "s", 1, 0, 1e-2, false, "time step", [](S& s) -> double& { return s.timeStep; }},
@@ -101,7 +102,9 @@ CapillaryValidationSetup loadCapillaryValidation(const std::string& path) {
     const auto numeric = std::find_if(numberKeys().begin(), numberKeys().end(),
                                       [&](const NumberKey& k) { return name.str() == k.name; });
     if (numeric != numberKeys().end()) {
-      numeric->field(setup) = number(path, key, node, numeric->min, numeric->max, numeric->angle, numeric->unit) * numeric->toSI;
+      const double value = number(path, key, node, numeric->min, numeric->max, numeric->angle, numeric->unit);
+      // Degrees become radians here, once (theta_deg * pi / 180, the engine's form).
+      numeric->field(setup) = numeric->angle ? value * M_PI / 180.0 : value * numeric->toSI;
     } else if (name.str() == "law") {
       const auto* s = node.as_string();
       const std::string law = s ? s->get() : "";
@@ -156,7 +159,7 @@ std::string capillaryValidationReferenceTable() {
       << "| `bridge_volumes_nl` | nl | `[13.6, 31.3, 74.2]` | each in (0, 1e+06] | V_b, one separation per volume |\n";
   for (const NumberKey& k : numberKeys()) {
     CapillaryValidationSetup copy = defaults;
-    out << "| `" << k.name << "` | " << (*k.unit ? k.unit : "–") << " | `" << k.field(copy) / k.toSI
+    out << "| `" << k.name << "` | " << (*k.unit ? k.unit : "–") << " | `" << (k.angle ? k.field(copy) * 180.0 / M_PI : k.field(copy) / k.toSI)
         << "` | " << range(k.min, k.max, k.angle) << " | " << k.description << " |\n";
   }
   out << "| `row_interval_steps` | steps | `" << defaults.rowInterval

@@ -11,7 +11,6 @@ namespace wetgran::dem::config {
 namespace {
 
 constexpr double mm = 1e-3;
-constexpr double nl = 1e-12;  // 1 nl = 1e-12 m^3
 constexpr bool open = true;
 constexpr bool closed = false;
 
@@ -84,8 +83,28 @@ KeySpec choiceKey(std::string path, std::vector<std::pair<std::string, Enum>> op
   return k;
 }
 
+// A law parameter's key (dem/interaction/contactLaws.cpp). Degrees become radians
+// here, once, in the form the engine always used (theta_deg * pi / 180).
+KeySpec lawKey(const ContactLawRow& row, const LawParameterKey& key) {
+  auto field = key.field;
+  KeySpec k = realKey(std::string(row.table) + "." + key.name, key.unit, key.toSI, key.min,
+                      key.minOpen, key.max, key.maxOpen, key.description,
+                      [field](RunConfig& c) -> double& {
+                        return field(c.material.contact, c.material.capillary);
+                      });
+  if (key.degrees) {
+    k.set = [field](RunConfig& c, const KeyValue& v) {
+      field(c.material.contact, c.material.capillary) = std::get<double>(v) * M_PI / 180.0;
+    };
+    k.get = [field](const RunConfig& c) {
+      RunConfig& m = const_cast<RunConfig&>(c);
+      return KeyValue(field(m.material.contact, m.material.capillary) * 180.0 / M_PI);
+    };
+  }
+  return k;
+}
+
 std::vector<KeySpec> makeKeys() {
-  const double huge = 1e12;
   std::vector<KeySpec> keys;
 
   // --- top level ----------------------------------------------------------------------
@@ -123,50 +142,28 @@ std::vector<KeySpec> makeKeys() {
                          "standard deviation of ln R",
                          [](RunConfig& c) -> double& { return c.material.polydispersity; }));
 
-  // --- [material.contact] (Eq. 8-10) --------------------------------------------------
-  auto contact = [&](const char* key, const char* unit, double min, bool minOpen, double max,
-                     const char* what, double ContactParameters::*member) {
-    keys.push_back(realKey(std::string("material.contact.") + key, unit, 1, min, minOpen, max,
-                           closed, what,
-                           [member](RunConfig& c) -> double& { return c.material.contact.*member; }));
-  };
-  contact("normal_stiffness", "N/m", 0, open, huge, "k_n, normal spring (Eq. 8)",
-          &ContactParameters::normalStiffness);
-  contact("normal_damping", "kg/s", 0, closed, 1e3, "gamma_n, normal dashpot (Eq. 8)",
-          &ContactParameters::normalDamping);
-  contact("tangential_stiffness", "N/m", 0, closed, huge, "k_t, tangential spring (Eq. 9)",
-          &ContactParameters::tangentialStiffness);
-  contact("tangential_damping", "kg/s", 0, closed, 1e3, "gamma_t, tangential dashpot (Eq. 9)",
-          &ContactParameters::tangentialDamping);
-  contact("friction_coefficient", "", 0, closed, 10, "mu_C, Coulomb limit |f_t| <= mu_C f_n (Eq. 10)",
-          &ContactParameters::frictionCoefficient);
-  contact("rolling_stiffness", "N/m", 0, closed, huge,
-          "rolling resistance spring; 0 = off (paper)", &ContactParameters::rollingStiffness);
-  contact("rolling_friction_coefficient", "", 0, closed, 10,
-          "Coulomb-type limit of the rolling resistance", &ContactParameters::rollingFrictionCoefficient);
-  contact("torsion_stiffness", "N/m", 0, closed, huge,
-          "torsion resistance spring; 0 = off (paper)", &ContactParameters::torsionStiffness);
-  contact("torsion_friction_coefficient", "", 0, closed, 10,
-          "Coulomb-type limit of the torsion resistance", &ContactParameters::torsionFrictionCoefficient);
-
-  // --- [material.capillary] (Eq. 11-12) -----------------------------------------------
-  keys.push_back(choiceKey<CapillaryLaw>(
-      "material.capillary.law",
-      {{"none", CapillaryLaw::none},
-       {"willett_simple", CapillaryLaw::willettSimple},
-       {"willett_full", CapillaryLaw::willettFull}},
-      "bridge force law: none = dry; willett_simple = Eq. 11; willett_full = Willett et al. "
-      "(2000) appendix closed form",
-      [](RunConfig& c) -> CapillaryLaw& { return c.material.capillary.law; }));
-  keys.push_back(realKey("material.capillary.surface_tension", "N/m", 1, 0, closed, 1, closed,
-                         "gamma, liquid surface tension",
-                         [](RunConfig& c) -> double& { return c.material.capillary.surfaceTension; }));
-  keys.push_back(realKey("material.capillary.contact_angle_deg", "degree", 1, 0, closed, 90, open,
-                         "theta, wetting angle (required when law is not \"none\")",
-                         [](RunConfig& c) -> double& { return c.material.capillary.contactAngleDeg; }));
-  keys.push_back(realKey("material.capillary.bridge_volume_nl", "nl", nl, 0, open, 1e6, closed,
-                         "V_b, liquid volume of one bridge (required when law is not \"none\")",
-                         [](RunConfig& c) -> double& { return c.material.capillary.bridgeVolume; }));
+  // --- [material.contact] (Eq. 8-10) and [material.capillary] (Eq. 11-12) -----------
+  // From the contact-law table (dem/interaction/contactLaws.cpp): the mechanical laws'
+  // keys, the capillary law choice, then the capillary laws' keys (once each).
+  for (const ContactLawRow& row : contactLaws())
+    if (row.kind == LawKind::mechanical)
+      for (const LawParameterKey& key : row.keys) keys.push_back(lawKey(row, key));
+  std::vector<std::pair<std::string, CapillaryLaw>> laws;
+  std::string lawText = "bridge force law: ";
+  for (const ContactLawRow& row : contactLaws())
+    if (row.kind == LawKind::capillary) {
+      lawText += (laws.empty() ? "" : "; ") + std::string(row.name) + " = " + row.description;
+      laws.emplace_back(row.name, row.capillary);
+    }
+  keys.push_back(choiceKey<CapillaryLaw>("material.capillary.law", laws, lawText,
+                                         [](RunConfig& c) -> CapillaryLaw& { return c.material.capillary.law; }));
+  for (const ContactLawRow& row : contactLaws())
+    if (row.kind == LawKind::capillary)
+      for (const LawParameterKey& key : row.keys) {
+        const std::string path = std::string(row.table) + "." + key.name;
+        if (std::none_of(keys.begin(), keys.end(), [&](const KeySpec& k) { return k.path == path; }))
+          keys.push_back(lawKey(row, key));
+      }
 
   // --- [cell] (paper Fig. 6) ----------------------------------------------------------
   auto cell = [&](const char* key, const char* unit, double toSI, double min, bool minOpen,

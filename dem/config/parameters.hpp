@@ -6,35 +6,12 @@
 #include <cstdint>
 #include <string>
 
+#include "dem/interaction/contactLaws.hpp"
+
 namespace wetgran::dem {
 
-// Contact law parameters (Eq. 8-10).
-struct ContactParameters {
-  double normalStiffness = 110.0;         // k_n [N/m]
-  double normalDamping = 2.0e-3;          // gamma_n [kg/s]
-  double tangentialStiffness = 12.0;      // k_t [N/m]
-  double tangentialDamping = 0.5e-3;      // gamma_t [kg/s]
-  double frictionCoefficient = 0.01;      // mu_C (Eq. 10)
-  double rollingStiffness = 0.0;          // rolling resistance, zero by default (paper 3.2)
-  double rollingFrictionCoefficient = 0.0;
-  double torsionStiffness = 0.0;          // torsion resistance, zero by default
-  double torsionFrictionCoefficient = 0.0;
-};
-
-// Which closed form gives the bridge force.
-enum class CapillaryLaw {
-  none,           // dry material
-  willettSimple,  // Eq. 11 (paper)
-  willettFull,    // Willett et al. 2000, appendix: full closed-form approximation
-};
-
-// Liquid bridges (Eq. 11-12).
-struct CapillaryParameters {
-  CapillaryLaw law = CapillaryLaw::none;
-  double surfaceTension = 20.6e-3;  // gamma [N/m]
-  double contactAngleDeg = 0.0;     // theta [degrees]; converted to radians where used
-  double bridgeVolume = 42e-12;     // V_b [m^3] (42 nl)
-};
+// ContactParameters, CapillaryLaw and CapillaryParameters: the contact-law table
+// (dem/interaction/contactLaws.hpp), which also makes their configuration keys.
 
 enum class RadiusDistribution { monodisperse, uniform, logNormal };
 

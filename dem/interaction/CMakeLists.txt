@@ -1,5 +1,5 @@
 # dem/interaction: one file per contact law (Eq. 8-12), added to wetgran_dem.
-target_sources(wetgran_dem PRIVATE willettFull.cpp contactDuration.cpp pairForceKernel.cpp)
+target_sources(wetgran_dem PRIVATE contactLaws.cpp willettFull.cpp contactDuration.cpp pairForceKernel.cpp)
 # The force loop computes both arms of its selects: without FP traps GCC may then
 # if-convert and vectorise it (we never enable FP exceptions).
 # -ffp-contract=off: no fused multiply-adds, so that every variant of the kernel

@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dem/interaction/normalSpringDashpot.hpp"
 #include "dem/interaction/rollingResistance.hpp"
+#include "dem/interaction/ruptureDistance.hpp"
+#include "dem/interaction/tangentialForce.hpp"
 #include "dem/interaction/torsionResistance.hpp"
 #include "dem/interaction/willettSimple.hpp"
 
@@ -11,28 +14,25 @@ namespace wetgran::dem {
 
 PairLaw makePairLaw(const ContactParameters& c, const CapillaryParameters& cap, double dt) {
   PairLaw law;
-  law.kn = c.normalStiffness;
-  law.gn = c.normalDamping;
-  law.kt = c.tangentialStiffness;
-  law.gt = c.tangentialDamping;
-  law.mu = c.frictionCoefficient;
-  law.kr = c.rollingStiffness;
-  law.mur = c.rollingFrictionCoefficient;
-  law.ko = c.torsionStiffness;
-  law.muo = c.torsionFrictionCoefficient;
+  law.kn = c.normal.stiffness;
+  law.gn = c.normal.damping;
+  law.kt = c.tangential.stiffness;
+  law.gt = c.tangential.damping;
+  law.mu = c.tangential.friction;
+  law.kr = c.rolling.stiffness;
+  law.mur = c.rolling.friction;
+  law.ko = c.torsion.stiffness;
+  law.muo = c.torsion.friction;
   law.dt = dt;
   law.capillary = cap.law;
   if (cap.law != CapillaryLaw::none) {
-    const double theta = cap.contactAngleDeg * M_PI / 180.0;
-    law.contactAngleRad = theta;
+    law.contactAngleRad = cap.contactAngle;
     law.surfaceTension = cap.surfaceTension;
-    law.cosTheta = std::cos(theta);
+    law.cosTheta = std::cos(cap.contactAngle);
     law.bridgeVolume = cap.bridgeVolume;
-    // Eq. 12: s_crit = R (1 + theta/2) [(V/R^3)^(1/3) + 0.1 (V/R^3)^(2/3)]
-    //               = (1 + theta/2) [V^(1/3) + 0.1 V^(2/3) / R].
-    const double v3 = std::cbrt(cap.bridgeVolume);
-    law.sCritA = (1.0 + 0.5 * theta) * v3;
-    law.sCritB = (1.0 + 0.5 * theta) * 0.1 * v3 * v3;
+    const RuptureDistanceCoefficients rupture = ruptureDistanceCoefficients(cap);  // Eq. 12
+    law.sCritA = rupture.a;
+    law.sCritB = rupture.b;
   }
   return law;
 }
@@ -40,7 +40,7 @@ PairLaw makePairLaw(const ContactParameters& c, const CapillaryParameters& cap, 
 double capillaryForce(const PairLaw& law, double gap, double radius) {
   switch (law.capillary) {
     case CapillaryLaw::willettSimple:
-      return willettSimple(gap, radius, law.surfaceTension, law.cosTheta, law.bridgeVolume);
+      return willettSimpleForce(gap, radius, law.surfaceTension, law.cosTheta, radius / law.bridgeVolume);
     case CapillaryLaw::willettFull:
       return law.fullPerPair
                  ? willettFull(gap, radius, law.surfaceTension, law.bridgeVolume, law.contactAngleRad)
@@ -124,7 +124,7 @@ template <CapillaryLaw Law>
   gatherBlock(in, k0, m, Law != CapillaryLaw::none, b);
 
   const double kn = law.kn, gn = law.gn, kt = law.kt, gt = law.gt, mu = law.mu, dt = law.dt;
-  const double invKt = kt > 0.0 ? 1.0 / kt : 0.0;
+  const double invKt = inverseStiffness(kt);
   const double sigma = law.surfaceTension, cosT = law.cosTheta, vb = law.bridgeVolume;
   const double invVb = vb > 0.0 ? 1.0 / vb : 0.0;
   const double sA = law.sCritA, sB = law.sCritB;
@@ -148,32 +148,14 @@ template <CapillaryLaw Law>
     const double vrz = b.dvz[q] - (sx * ny - sy * nx);
     const double vn = vrx * nx + vry * ny + vrz * nz;
     const double vtx = vrx - vn * nx, vty = vry - vn * ny, vtz = vrz - vn * nz;
-    // Eq. 8 (vn > 0 = separating, so the dashpot term is -gamma_n vn).
-    const double fn = on * (kn * delta - gn * vn);
-    // Eq. 9: spring turned into the tangent plane (length kept), then integrated.
+    // Eq. 8, gated on contact (vn > 0 = separating).
+    const double fn = on * normalSpringDashpotForce(kn, gn, delta, vn);
+    // Eq. 9-10: the spring, then the force on the Coulomb limit of the mechanical
+    // normal force; both dropped when the pair is not in contact.
     double cx = b.cx[q], cy = b.cy[q], cz = b.cz[q];
-    const double before = cx * cx + cy * cy + cz * cz;
-    const double cn = cx * nx + cy * ny + cz * nz;
-    cx -= cn * nx;
-    cy -= cn * ny;
-    cz -= cn * nz;
-    const double after = cx * cx + cy * cy + cz * cz;
-    const double keep = std::sqrt(before / (after + 1e-300));
-    cx = cx * keep + vtx * dt;
-    cy = cy * keep + vty * dt;
-    cz = cz * keep + vtz * dt;
-    double ftx = -kt * cx - gt * vtx, fty = -kt * cy - gt * vty, ftz = -kt * cz - gt * vtz;
-    // Eq. 10: Coulomb limit on the mechanical normal force.
-    const double limit = mu * std::max(fn, 0.0);
-    const double ftsq = ftx * ftx + fty * fty + ftz * ftz;
-    const bool slide = ftsq > limit * limit;
-    const double scale = std::min(1.0, limit / std::sqrt(ftsq + 1e-300));
-    ftx *= scale;
-    fty *= scale;
-    ftz *= scale;
-    cx = slide ? -(ftx + gt * vtx) * invKt : cx;
-    cy = slide ? -(fty + gt * vty) * invKt : cy;
-    cz = slide ? -(ftz + gt * vtz) * invKt : cz;
+    double ftx, fty, ftz;
+    tangentialSpringForce(cx, cy, cz, ftx, fty, ftz, nx, ny, nz, vtx, vty, vtz, dt, fn, kt, invKt,
+                          gt, mu);
     ftx *= on;
     fty *= on;
     ftz *= on;
@@ -183,12 +165,10 @@ template <CapillaryLaw Law>
     // Eq. 11-12: bridge formed at contact, kept while s <= s_crit.
     double fc = 0.0;
     if constexpr (Law == CapillaryLaw::willettSimple) {
-      const double rb = 2.0 * ri * rj / (ri + rj);
-      const double s = -delta;
-      const double intact = (delta >= 0.0) | ((b.br[q] != 0.0) & (s <= sA + sB / rb)) ? 1.0 : 0.0;
+      const double rb = bridgeRadius(ri, rj);
+      const double intact = bridgeIntact(delta, b.br[q] != 0.0, sA, sB, rb) ? 1.0 : 0.0;
       b.br[q] = intact;
-      const double sh = std::max(s, 0.0) * std::sqrt(rb * invVb);
-      fc = intact * 2.0 * M_PI * sigma * rb * cosT / (1.0 + 1.05 * sh + 2.5 * sh * sh);
+      fc = intact * willettSimpleForce(-delta, rb, sigma, cosT, rb * invVb);
     }
     const double fnet = fn - fc;  // capillary attraction acts along -n on i
     out.fx[q] = fnet * nx + ftx;
@@ -209,9 +189,9 @@ template <CapillaryLaw Law>
     for (std::size_t q = 0; q < m; ++q) {
       const double dx = b.dx[q], dy = b.dy[q], dz = b.dz[q];
       const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
-      const double ri = b.ri[q], rj = b.rj[q], rb = 2.0 * ri * rj / (ri + rj);
+      const double ri = b.ri[q], rj = b.rj[q], rb = bridgeRadius(ri, rj);
       const double delta = ri + rj - r, s = -delta;
-      const bool intact = delta >= 0.0 || (b.br[q] != 0.0 && s <= sA + sB / rb);
+      const bool intact = bridgeIntact(delta, b.br[q] != 0.0, sA, sB, rb);
       b.br[q] = intact ? 1.0 : 0.0;
       if (!intact) continue;
       const double fc = capillaryForce(law, s, rb) / r;
@@ -246,7 +226,7 @@ template <CapillaryLaw Law>
       const Vec3 wrel = W[i] - in.images->vector(W[j], c);
       const double reff = rad[i] * rad[j] / (rad[i] + rad[j]);
       const double vn = (V[i] - in.images->vector(V[j], c)).dot(n);
-      const double fn = delta > 0.0 ? law.kn * delta - law.gn * vn : 0.0;
+      const double fn = delta > 0.0 ? normalSpringDashpotForce(law.kn, law.gn, delta, vn) : 0.0;
       Vec3 t = Vec3::Zero();
       if (in.rolling) {
         if (delta > 0.0)

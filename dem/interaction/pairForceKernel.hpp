@@ -14,7 +14,7 @@
 #include <cstdint>
 #include <string>
 
-#include "dem/config/parameters.hpp"
+#include "dem/interaction/contactLaws.hpp"
 #include "dem/core/vector.hpp"
 #include "dem/geometry/periodicBoundary.hpp"
 #include "dem/interaction/willettFull.hpp"
@@ -43,10 +43,6 @@ struct PairLaw {
 };
 
 PairLaw makePairLaw(const ContactParameters& c, const CapillaryParameters& cap, double dt);
-
-// Effective radius for a bridge between unequal spheres: the harmonic mean
-// 2 R_i R_j / (R_i + R_j) (Willett et al. 2000, section on unequal spheres).
-inline double bridgeRadius(double ri, double rj) { return 2.0 * ri * rj / (ri + rj); }
 
 // Block outputs in i's frame: force on i, torque on i, torque on j's image.
 struct PairBlockResult {

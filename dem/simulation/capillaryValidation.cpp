@@ -21,7 +21,7 @@ std::vector<CapillaryValidationRow> runCapillaryValidation(const CapillaryValida
     s.timeStep = setup.timeStep;
     s.capillary.law = setup.law;
     s.capillary.surfaceTension = setup.surfaceTension;
-    s.capillary.contactAngleDeg = setup.contactAngleDeg;
+    s.capillary.contactAngle = setup.contactAngle;
     s.capillary.bridgeVolume = volume;
     Particles p;
     // Sphere 0 glued at the origin; sphere 1 touching it (s = 0), driven along +x.
@@ -38,7 +38,7 @@ std::vector<CapillaryValidationRow> runCapillaryValidation(const CapillaryValida
     }
     DemSystem sys(s, std::move(p));
     const double sCrit =
-        ruptureDistance(r, volume, setup.contactAngleDeg * M_PI / 180.0);  // Eq. 12 (equal spheres)
+        ruptureDistance(r, volume, setup.contactAngle);  // Eq. 12 (equal spheres)
     auto row = [&]() {
       const Particles& q = sys.particles();
       const std::size_t mover = q.id[0] == 1 ? 0 : 1;

@@ -14,7 +14,7 @@ namespace wetgran::dem {
 struct CapillaryValidationSetup {
   double radius = 2.4e-3;                             // [m]
   double surfaceTension = 20.6e-3;                    // [N/m]
-  double contactAngleDeg = 0.0;                       // [deg]
+  double contactAngle = 0.0;                          // theta [rad] (key contact_angle_deg)
   std::vector<double> bridgeVolumes = {13.6e-12, 31.3e-12, 74.2e-12};  // [m^3]
   double separationSpeed = 1e-3;                      // [m/s]
   double timeStep = 1e-5;                             // [s]

@@ -10,6 +10,7 @@
 
 #include "dem/interaction/contactDuration.hpp"
 #include "dem/interaction/pairForceKernel.hpp"
+#include "dem/interaction/normalSpringDashpot.hpp"
 #include "dem/interaction/tangentialForce.hpp"
 #include "dem/neighbour/contactHistory.hpp"
 #include "dem/neighbour/neighbourList.hpp"
@@ -89,7 +90,7 @@ struct DemSystem::Impl {
     if (mMin == 1e300)
       for (double m : p.mass) mMin = std::min(mMin, m);
     if (mMin == 1e300) mMin = 1.0;
-    dt = chooseTimeStep(s.timeStep, s.contact.normalStiffness, s.contact.normalDamping, mMin);
+    dt = chooseTimeStep(s.timeStep, s.contact.normal.stiffness, s.contact.normal.damping, mMin);
     law = makePairLaw(s.contact, s.capillary, dt);
     if (s.capillary.law == CapillaryLaw::willettFull) {
       // Monodisperse: one set of coefficients; otherwise per pair.
@@ -99,10 +100,10 @@ struct DemSystem::Impl {
         law.full = willettFullCoefficients(s.capillary.bridgeVolume, *rmin, law.contactAngleRad);
     }
     images = ImageTable(s.periodic);
-    withRolling = s.contact.rollingStiffness > 0.0;
-    withTorsion = s.contact.torsionStiffness > 0.0;
+    withRolling = s.contact.rolling.stiffness > 0.0;
+    withTorsion = s.contact.torsion.stiffness > 0.0;
     const double rMin = p.size() ? *std::min_element(p.radius.begin(), p.radius.end()) : 1.0;
-    extraRange = s.capillary.law != CapillaryLaw::none ? law.sCritA + law.sCritB / rMin : 0.0;
+    extraRange = capillaryLawRow(s.capillary.law).reach(s.capillary, rMin);
     if (!(s.skin > 0.0)) throw std::invalid_argument("DemSystem: the neighbour skin must be > 0");
     nThreads = s.threads > 0 ? s.threads : omp_get_max_threads();
     spills.resize(nThreads);
@@ -238,10 +239,13 @@ struct DemSystem::Impl {
     const Vec3 vr = p.velocity[i] - wall.velocity - a * p.angularVelocity[i].cross(n);
     const double vn = vr.dot(n);
     const Vec3 vt = vr - vn * n;
-    const double fn = s.contact.normalStiffness * delta - s.contact.normalDamping * vn;  // Eq. 8
-    const Vec3 ft = tangentialForce(wallList.tangential[k], n, vt, dt, fn,
-                                    s.contact.tangentialStiffness, s.contact.tangentialDamping,
-                                    s.contact.frictionCoefficient);  // Eq. 9-10
+    const ContactParameters& c = s.contact;
+    const double fn = normalSpringDashpotForce(c.normal.stiffness, c.normal.damping, delta, vn);
+    Vec3& chi = wallList.tangential[k];
+    Vec3 ft;
+    tangentialSpringForce<SpringOnLimit::divide>(
+        chi.x(), chi.y(), chi.z(), ft.x(), ft.y(), ft.z(), n.x(), n.y(), n.z(), vt.x(), vt.y(),
+        vt.z(), dt, fn, c.tangential.stiffness, 0.0, c.tangential.damping, c.tangential.friction);
     p.force[i] += fn * n + ft;
     p.torque[i] += (-a * n).cross(ft);
   }
@@ -489,10 +493,13 @@ std::vector<ContactRecord> DemSystem::contacts() const {
       const Vec3 vr = p.velocity[i] - vj - (ai * p.angularVelocity[i] + aj * wj).cross(n);
       const double vn = vr.dot(n);
       const Vec3 vt = vr - vn * n;
-      const double fn = law.kn * delta - law.gn * vn;
-      Vec3 ft = -law.kt * m.hist.tangential[k] - law.gt * vt;  // the spring is consistent (Eq. 10)
-      const double lim = law.mu * std::max(fn, 0.0);
-      if (ft.norm() > lim) ft *= lim / ft.norm();
+      const double fn = normalSpringDashpotForce(law.kn, law.gn, delta, vn);  // Eq. 8
+      // Eq. 9-10 with the spring as the step left it (consistent with the limit).
+      const Vec3& chi = m.hist.tangential[k];
+      Vec3 ft(tangentialSpringDashpot(law.kt, chi.x(), law.gt, vt.x()),
+              tangentialSpringDashpot(law.kt, chi.y(), law.gt, vt.y()),
+              tangentialSpringDashpot(law.kt, chi.z(), law.gt, vt.z()));
+      ft *= coulombScale(ft.x() * ft.x() + ft.y() * ft.y() + ft.z() * ft.z(), coulombLimit(law.mu, fn));
       f = fn * n + ft;
     }
     Vec3 fc = Vec3::Zero();

@@ -4,6 +4,7 @@
 
 #include "tests/dem/test_io_folder.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
@@ -42,8 +43,8 @@ TEST(ConfigReader, MinimalFileGivesThePapersDefaults) {
   const RunConfig c = configFromText("name = \"defaults\"\n", "min.toml");
   const RunConfig paper;
   EXPECT_EQ(c.name, "defaults");
-  EXPECT_EQ(c.material.contact.normalStiffness, paper.material.contact.normalStiffness);
-  EXPECT_EQ(c.material.contact.frictionCoefficient, 0.01);
+  EXPECT_EQ(c.material.contact.normal.stiffness, paper.material.contact.normal.stiffness);
+  EXPECT_EQ(c.material.contact.tangential.friction, 0.01);
   EXPECT_EQ(c.material.density, 2000.0);
   EXPECT_EQ(c.cell.outerRadius, paper.cell.outerRadius);
   EXPECT_EQ(c.material.capillary.law, CapillaryLaw::none);
@@ -65,7 +66,7 @@ neighbour_skin_mm = 0.2
 )", "units.toml");
   EXPECT_DOUBLE_EQ(c.material.diameter, 2e-3);
   EXPECT_DOUBLE_EQ(c.material.capillary.bridgeVolume, 42e-12);
-  EXPECT_EQ(c.material.capillary.contactAngleDeg, 10.0);  // stays in degrees (parameters.hpp)
+  EXPECT_EQ(c.material.capillary.contactAngle, 10.0 * M_PI / 180.0);  // radians, converted where read
   EXPECT_EQ(c.material.capillary.law, CapillaryLaw::willettSimple);
   EXPECT_DOUBLE_EQ(c.cell.outerRadius, 0.110);
   EXPECT_DOUBLE_EQ(c.protocol.neighbourSkin, 0.2e-3);
@@ -166,7 +167,7 @@ TEST(ConfigReader, BaseFileIsInheritedAndOverridden) {
   const RunConfig c = loadConfig((folder / "variants" / "wet.toml").string());
   EXPECT_EQ(c.name, "wet");
   EXPECT_EQ(c.cell.sectorAngleDeg, 30.0);                      // from the base
-  EXPECT_EQ(c.material.contact.frictionCoefficient, 0.2);       // overridden
+  EXPECT_EQ(c.material.contact.tangential.friction, 0.2);       // overridden
   EXPECT_EQ(c.material.capillary.law, CapillaryLaw::willettSimple);
   EXPECT_EQ(c.sourceText.find("\nbase ="), std::string::npos);     // resolved: self-contained
   EXPECT_EQ(configFromText(c.sourceText, "copy.toml").cell.sectorAngleDeg, 30.0);

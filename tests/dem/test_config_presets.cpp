@@ -43,10 +43,10 @@ TEST(Presets, WetVariantsDifferFromTheirBaseOnlyInTheLiquid) {
     EXPECT_EQ(dry.material.capillary.law, CapillaryLaw::none) << m[1];
     EXPECT_EQ(wet.material.capillary.law, CapillaryLaw::willettSimple) << file;
     EXPECT_NEAR(wet.material.capillary.bridgeVolume, m[2] == "4" ? 4.2e-12 : 42e-12, 1e-24) << file;
-    EXPECT_EQ(wet.material.capillary.contactAngleDeg, std::stod(m[3].str())) << file;
+    EXPECT_EQ(wet.material.capillary.contactAngle, std::stod(m[3].str()) * M_PI / 180.0) << file;
     EXPECT_EQ(wet.cell.sectorAngleDeg, dry.cell.sectorAngleDeg) << file;
     EXPECT_EQ(wet.protocol.shearDuration, dry.protocol.shearDuration) << file;
-    EXPECT_EQ(wet.material.contact.frictionCoefficient, dry.material.contact.frictionCoefficient);
+    EXPECT_EQ(wet.material.contact.tangential.friction, dry.material.contact.tangential.friction);
   }
   EXPECT_EQ(count, 18u);
 }

@@ -24,7 +24,7 @@ RunConfig smallCell() {
   c.cell.rotationFrequency = 0.5;
   c.material.capillary.law = CapillaryLaw::willettSimple;
   c.material.capillary.bridgeVolume = 4.2e-12;
-  c.material.contact.frictionCoefficient = 0.3;
+  c.material.contact.tangential.friction = 0.3;
   c.protocol.fill = FillMethod::randomInsertion;
   c.protocol.maxSettleTime = 0.02;
   c.protocol.shearDuration = 0.02;

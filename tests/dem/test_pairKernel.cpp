@@ -1,5 +1,5 @@
-// The block kernel (pairForceKernel.cpp) against the laws written out pair by pair
-// (normalForce.hpp Eq. 8, tangentialForce.hpp Eq. 9-10), for a full block of pairs
+// The block kernel (pairForceKernel.cpp) against the laws called pair by pair
+// (normalSpringDashpot.hpp Eq. 8, tangentialForce.hpp Eq. 9-10), for a full block of pairs
 // with j seen through every image of a periodic sector. The kernel is compiled in
 // several instruction-set variants and vectorised; small cases (one or two pairs)
 // run only its scalar remainder, so this test fills whole vectors, and ends blocks
@@ -13,6 +13,7 @@
 #include <Eigen/Geometry>
 
 #include "dem/interaction/pairForceKernel.hpp"
+#include "dem/interaction/normalSpringDashpot.hpp"
 #include "dem/interaction/tangentialForce.hpp"
 
 namespace wetgran::dem {
@@ -36,8 +37,11 @@ Reference referencePair(const PairLaw& law, const Vec3& xi, const Vec3& xj, cons
   const Vec3 vr = vi - vj - (ai * wi + aj * wj).cross(n);
   const double vn = vr.dot(n);
   const Vec3 vt = vr - vn * n;
-  const double fn = law.kn * delta - law.gn * vn;  // Eq. 8
-  const Vec3 ft = tangentialForce(spring, n, vt, law.dt, fn, law.kt, law.gt, law.mu);
+  const double fn = normalSpringDashpotForce(law.kn, law.gn, delta, vn);  // Eq. 8
+  Vec3 ft;  // Eq. 9-10
+  tangentialSpringForce(spring.x(), spring.y(), spring.z(), ft.x(), ft.y(), ft.z(), n.x(), n.y(),
+                        n.z(), vt.x(), vt.y(), vt.z(), law.dt, fn, law.kt,
+                        inverseStiffness(law.kt), law.gt, law.mu);
   out.force = fn * n + ft;
   out.torqueI = (-ai * n).cross(ft);
   out.torqueJ = (-aj * n).cross(ft);
@@ -61,7 +65,7 @@ class PairKernel : public ::testing::TestWithParam<KernelCase> {};
 TEST_P(PairKernel, FullBlockMatchesTheScalarLaws) {
   ContactParameters contact;
   const KernelCase param = GetParam();
-  contact.frictionCoefficient = param.friction;
+  contact.tangential.friction = param.friction;
   const PairLaw law = makePairLaw(contact, CapillaryParameters{}, 1.2e-5);
   PeriodicBoundary sector;
   sector.kind = PeriodicKind::rotationalZ;

@@ -83,7 +83,7 @@ TEST(SectorPeriodicity, ContactAcrossTheSeamEqualsTheSamePairInside) {
     add(p, 0, rotZ(xa, offset), rotZ(drift + Vec3(0.0, 0.0, 0.02), offset), rotZ(Vec3(5.0, 0.0, 40.0), offset));
     add(p, 1, rotZ(xb, offset), rotZ(drift + Vec3(0.01, 0.0, -0.02), offset), rotZ(Vec3(0.0, -30.0, 0.0), offset));
     DemSettings s = sector();
-    s.contact.frictionCoefficient = 0.5;
+    s.contact.tangential.friction = 0.5;
     s.capillary.law = CapillaryLaw::willettSimple;
     return DemSystem(s, std::move(p));
   };

@@ -36,10 +36,10 @@ PushResult push(double gt, int steps) {
   DemSettings s;
   s.threads = 1;
   s.gravity = Vec3(gt, 0.0, -9.81);
-  s.contact.frictionCoefficient = 0.3;
+  s.contact.tangential.friction = 0.3;
   Particles p;
   add(p, 0, Mobility::staticWall, big, 1.0, 1.0, Vec3(0.0, 0.0, -big));
-  const double delta0 = m * 9.81 / s.contact.normalStiffness;
+  const double delta0 = m * 9.81 / s.contact.normal.stiffness;
   add(p, 1, Mobility::free, r, m, 1e30, Vec3(0.0, 0.0, r - delta0));
   DemSystem sys(s, std::move(p));
   sys.run(steps);
@@ -81,7 +81,7 @@ TEST(Tangential, PlanarWallUsesTheSameLaw) {
   const double r = 1e-3, m = 8.378e-6, mu = 0.3;
   DemSettings s;
   s.threads = 1;
-  s.contact.frictionCoefficient = mu;
+  s.contact.tangential.friction = mu;
   s.gravity = Vec3(2.0 * mu * 9.81, 0.0, -9.81);
   s.walls.push_back(PlanarWall{Vec3::UnitZ(), 0.0, Vec3::Zero()});
   Particles p;
@@ -102,10 +102,10 @@ TEST(Energy, ConservedWithoutDampingAndFriction) {
   DemSettings s;
   s.threads = 1;
   s.gravity.setZero();
-  s.contact.normalDamping = 0.0;
-  s.contact.tangentialDamping = 0.0;
-  s.contact.frictionCoefficient = 0.0;
-  s.contact.tangentialStiffness = 0.0;
+  s.contact.normal.damping = 0.0;
+  s.contact.tangential.damping = 0.0;
+  s.contact.tangential.friction = 0.0;
+  s.contact.tangential.stiffness = 0.0;
   const double L = 8e-3, r = 1e-3, m = 8.378e-6;
   s.timeStep = M_PI / std::sqrt(110.0 / (0.5 * m)) / 1000.0;  // t_c / 1000
   for (int a = 0; a < 3; ++a) {
