@@ -41,7 +41,7 @@ struct SystemFigures {
   std::size_t particles = 0;
   std::size_t freeParticles = 0;
   double contactsPerFreeParticle = 0;  // particle-particle contacts (delta > 0), glued included
-  double engineBytesPerParticle = 0;   // DemSystem::memoryBytes() / N
+  double engineBytesPerParticle = 0;   // DemEngine::memoryBytes() / N
   double residentBytesPerParticle = 0; // growth of the process' RSS while set up and run / N
   long rebuildsPerRun = -1;            // neighbour-list rebuilds in one timed run
   // LIGGGHTS' own figures for the same system, where it ran (-1: not run).

@@ -11,7 +11,7 @@
 #include "bench/peerInput.hpp"
 #include "bench/peerSlab.hpp"
 #include "bench/slabSettle.hpp"
-#include "dem/simulation/demSystem.hpp"
+#include "dem/engine/demEngine.hpp"
 
 namespace wetgran::bench {
 namespace fs = std::filesystem;
@@ -88,9 +88,9 @@ PeerBenchResult runPeerBenchmark(const PeerBenchOptions& o, std::ostream& progre
   const std::size_t rss0 = residentBytes();
   StartState start;
   {
-    dem::DemSettings s = slab.settings;
+    dem::DemEngineSettings s = slab.settings;
     s.threads = 1;
-    dem::DemSystem sys(s, std::move(slab.particles));
+    dem::DemEngine sys(s, std::move(slab.particles));
     sys.run(o.npre);
     fig.residentBytesPerParticle = double(residentBytes() - rss0) / double(n);
     fig.engineBytesPerParticle = double(sys.memoryBytes()) / double(n);
@@ -106,9 +106,9 @@ PeerBenchResult runPeerBenchmark(const PeerBenchOptions& o, std::ostream& progre
   LiggghtsLog lastLog;
   for (int rep = 0; rep < o.reps; ++rep) {
     for (std::size_t k = 0; k < o.threads.size(); ++k) {
-      dem::DemSettings s = slab.settings;
+      dem::DemEngineSettings s = slab.settings;
       s.threads = o.threads[k];
-      dem::DemSystem sys(s, start.particles, start.histories, start.list);
+      dem::DemEngine sys(s, start.particles, start.histories, start.list);
       timeRun(wetgran[k], [&] { sys.run(o.nbench); });
       progress << "[bench] wetgran  " << o.threads[k] << " thread(s), run " << rep + 1 << ": "
                << wetgran[k].seconds.back() << " s\n";

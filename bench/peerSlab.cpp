@@ -6,7 +6,7 @@ namespace wetgran::bench {
 
 PeerSlab makePeerSlab(const PeerPacking& packing, const PeerParameters& peer) {
   PeerSlab slab;
-  dem::DemSettings& s = slab.settings;
+  dem::DemEngineSettings& s = slab.settings;
   s.contact.normal.stiffness = peer.normalStiffness;
   s.contact.tangential.stiffness = peer.tangentialStiffness;
   s.contact.normal.damping = peer.normalDamping;

@@ -15,12 +15,12 @@
 #include "bench/liggghtsData.hpp"
 #include "bench/peerInput.hpp"
 #include "dem/core/particles.hpp"
-#include "dem/simulation/demSystem.hpp"
+#include "dem/engine/demEngine.hpp"
 
 namespace wetgran::bench {
 
 struct PeerSlab {
-  dem::DemSettings settings;
+  dem::DemEngineSettings settings;
   dem::Particles particles;
   std::size_t staticBottom = 0;  // glued particles at rest
   std::size_t movingBottom = 0;  // glued particles moving with U

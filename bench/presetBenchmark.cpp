@@ -11,7 +11,7 @@
 #include "bench/machine.hpp"
 #include "dem/config/configReader.hpp"
 #include "dem/io/checkpointFile.hpp"
-#include "dem/simulation/simulation.hpp"
+#include "dem/experiments/splitBottom/splitBottomRheometer.hpp"
 
 namespace wetgran::bench {
 
@@ -26,14 +26,14 @@ std::string readText(const std::string& path) {
 
 // Fill and settle (the settle capped at o.maxSettleTime), then o.shearSteps shear steps:
 // the dense, sheared state the timings start from.
-dem::SimulationState prepare(const std::string& name, const dem::RunConfig& config,
+dem::RheometerState prepare(const std::string& name, const dem::RunConfig& config,
                              const PresetBenchOptions& o, std::string& note, std::ostream& progress) {
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   // One thread: on a shared machine a second thread more often waits than helps.
   dem::RunConfig one = config;
   one.threads = 1;
-  dem::Simulation sim(one);
+  dem::SplitBottomRheometer sim(one);
   progress << "[bench] " << name << ": " << sim.particleCount()
            << " particles; fill and settle (untimed)\n";
   while (sim.phase() != dem::Phase::shear && sim.phase() != dem::Phase::done) {
@@ -74,7 +74,7 @@ PresetBenchResult runPresetBenchmark(const std::string& name, const PresetBenchO
   const std::string keyFile = o.workDir + "/" + name + ".start.key";
   std::ostringstream key;
   key << config.sourceText << "\n# bench: shear_steps = " << o.shearSteps << "\n";
-  dem::SimulationState start;
+  dem::RheometerState start;
   std::string setupNote;
   const std::size_t rss0 = residentBytes();
   if (fs::exists(cached) && readText(keyFile) == key.str()) {
@@ -86,13 +86,13 @@ PresetBenchResult runPresetBenchmark(const std::string& name, const PresetBenchO
     std::ofstream(cached + ".note") << setupNote;
     std::ofstream(keyFile) << key.str();
   }
-  dem::Simulation sim(config, start);
+  dem::SplitBottomRheometer sim(config, start);
   SystemFigures& fig = result.figures;
   fig.system = name;
   fig.particles = sim.particleCount();
   fig.freeParticles = sim.freeParticleCount();
   fig.residentBytesPerParticle = double(residentBytes() - rss0) / double(fig.particles);
-  fig.engineBytesPerParticle = -1;  // Simulation does not expose DemSystem::memoryBytes()
+  fig.engineBytesPerParticle = -1;  // SplitBottomRheometer does not expose DemEngine::memoryBytes()
   {
     const dem::Snapshot snap = sim.snapshot();
     fig.contactsPerFreeParticle = contactsPerFreeParticle(snap.mobility, snap.contacts);
@@ -105,7 +105,7 @@ PresetBenchResult runPresetBenchmark(const std::string& name, const PresetBenchO
     for (ThroughputRow& row : result.rows) {
       dem::RunConfig c = config;
       c.threads = row.threads;
-      dem::Simulation s(c, start);
+      dem::SplitBottomRheometer s(c, start);
       std::int64_t taken = 0;
       timeRun(row, [&] { taken = s.advance(o.steps); });
       if (taken != o.steps)

@@ -9,7 +9,7 @@
 #include "bench/liggghtsData.hpp"
 #include "bench/peerInput.hpp"
 #include "bench/peerSlab.hpp"
-#include "dem/simulation/demSystem.hpp"
+#include "dem/engine/demEngine.hpp"
 
 namespace wetgran::bench {
 namespace {
@@ -84,7 +84,7 @@ std::string settleSlabWithWetgran(const std::string& inSettlePath, const std::st
   }
 
   PeerSlab slab = makePeerSlab(packing, peer);
-  dem::DemSystem sys(slab.settings, std::move(slab.particles));
+  dem::DemEngine sys(slab.settings, std::move(slab.particles));
   // fix viscous: F = -gamma v on every particle, applied here as the exact decay of
   // that drag over one step, between steps. It only drains energy while settling.
   for (long s = 0; s < nsettle; ++s) {

@@ -11,9 +11,10 @@ add_subdirectory(core)          # particles, snapshots, vectors, version
 add_subdirectory(config)        # run parameters and their TOML reader
 add_subdirectory(interaction)   # contact laws: normal, tangential, capillary, rolling
 add_subdirectory(neighbour)     # linked cells, Verlet lists, contact history
-add_subdirectory(geometry)      # the split-bottom cell, rough walls, sector periodicity
+add_subdirectory(geometry)      # periodic boundaries, planar walls, particle radii
 add_subdirectory(integration)   # time integration of Eq. 4-5
-add_subdirectory(simulation)    # the engine: fill -> settle -> shear
+add_subdirectory(engine)        # the DEM engine: particles, lists, forces, stepping
+add_subdirectory(experiments)   # what drives it: the split-bottom rheometer, the bridge test
 add_subdirectory(io)            # HDF5 checkpoints and snapshots, VTK particle files
 add_subdirectory(coarse_graining)  # micro-macro transition (its own library)
 add_subdirectory(app)           # the wetgran-dem command

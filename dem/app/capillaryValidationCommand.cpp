@@ -6,11 +6,11 @@
 #include <ostream>
 #include <sstream>
 
-#include "dem/config/capillaryValidationConfig.hpp"
+#include "dem/experiments/capillaryBridge/capillaryBridgeConfig.hpp"
 #include "dem/interaction/ruptureDistance.hpp"
 #include "dem/interaction/willettSimple.hpp"
 #include "dem/io/atomicWrite.hpp"
-#include "dem/simulation/capillaryValidation.hpp"
+#include "dem/experiments/capillaryBridge/capillaryBridgeValidation.hpp"
 
 namespace wetgran::dem::app {
 

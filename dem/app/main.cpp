@@ -15,7 +15,7 @@
 #include "dem/app/coarseGrainCommand.hpp"
 #include "dem/app/runDriver.hpp"
 #include "dem/app/stopSignal.hpp"
-#include "dem/config/capillaryValidationConfig.hpp"
+#include "dem/experiments/capillaryBridge/capillaryBridgeConfig.hpp"
 #include "dem/config/configReader.hpp"
 #include "dem/config/configWriter.hpp"
 #include "dem/core/version.hpp"

@@ -37,7 +37,7 @@ double ProgressMeter::sessionRate(std::int64_t step) const {
   return seconds > 0 ? static_cast<double>(step - startStep_) / seconds : 0.0;
 }
 
-std::string ProgressMeter::line(const Simulation& sim) {
+std::string ProgressMeter::line(const SplitBottomRheometer& sim) {
   const Clock::time_point now = Clock::now();
   const double seconds = std::chrono::duration<double>(now - last_).count();
   const std::int64_t step = sim.step();

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "dem/config/parameters.hpp"
-#include "dem/simulation/simulation.hpp"
+#include "dem/experiments/splitBottom/splitBottomRheometer.hpp"
 
 namespace wetgran::dem::app {
 
@@ -16,7 +16,7 @@ class ProgressMeter {
  public:
   ProgressMeter(const RunConfig& config, double timeStep, std::int64_t step);
   // One line for the state of `sim` now; the rate is measured since the previous call.
-  std::string line(const Simulation& sim);
+  std::string line(const SplitBottomRheometer& sim);
   // Steps per second over the whole session so far.
   double sessionRate(std::int64_t step) const;
   double sessionSeconds() const;

@@ -24,7 +24,7 @@
 #include "dem/io/checkpointFile.hpp"
 #include "dem/io/particleSeries.hpp"
 #include "dem/io/snapshotFile.hpp"
-#include "dem/simulation/simulation.hpp"
+#include "dem/experiments/splitBottom/splitBottomRheometer.hpp"
 
 namespace wetgran::dem::app {
 
@@ -48,7 +48,7 @@ const char* phaseName(Phase p) {
 class Driver {
  public:
   Driver(const RunConfig& config, const RunFolder& folder, const DriverOptions& options,
-         std::unique_ptr<Simulation> sim)
+         std::unique_ptr<SplitBottomRheometer> sim)
       : config_(config),
         folder_(folder),
         options_(options),
@@ -208,7 +208,7 @@ class Driver {
   DriverOptions options_;
   std::ostream& out_;
   std::ofstream log_;
-  std::unique_ptr<Simulation> sim_;
+  std::unique_ptr<SplitBottomRheometer> sim_;
   OutputSchedule schedule_;
   io::ParticleSeries series_;
   std::optional<cg::TimeAverage> average_;
@@ -253,7 +253,7 @@ RunOutcome startRun(RunConfig config, const std::string& folderPath, const Drive
   useThreads(config);
   config = normaliseConfig(config);  // config.toml records the thread count used
   io::writeTextAtomically(folder.config().string(), config.sourceText);
-  Driver driver(config, folder, options, std::make_unique<Simulation>(config));
+  Driver driver(config, folder, options, std::make_unique<SplitBottomRheometer>(config));
   return driver.run();
 }
 
@@ -275,7 +275,7 @@ RunOutcome resumeRun(const std::string& folderPath, const DriverOptions& options
         << "); nothing to resume" << std::endl;
     return RunOutcome::finished;
   }
-  Driver driver(config, folder, options, std::make_unique<Simulation>(config, checkpoint.state));
+  Driver driver(config, folder, options, std::make_unique<SplitBottomRheometer>(config, checkpoint.state));
   driver.continueFromCheckpoint();
   return driver.run();
 }

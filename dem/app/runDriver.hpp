@@ -1,6 +1,6 @@
 #pragma once
 // The run loop of `wetgran-dem run` and `wetgran-dem resume`: drives the engine
-// (Simulation) through fill -> settle -> shear and owns everything around it: the run
+// (SplitBottomRheometer) through fill -> settle -> shear and owns everything around it: the run
 // folder, ParaView files, raw snapshots, on-line time averaging, checkpoints at a
 // wall-clock interval and at the end, the progress line, and a clean stop on Ctrl-C or
 // SIGTERM (checkpoint, then exit). A resumed run continues the same trajectory, bit for

@@ -1,7 +1,6 @@
 # dem/config: the TOML reader and writer of RunConfig (parameters.hpp), validated
 # against one list of keys (configKeys).
 target_sources(wetgran_dem PRIVATE
-  capillaryValidationConfig.cpp
   configKeys.cpp
   configReader.cpp
   configWriter.cpp)

@@ -1,2 +1,2 @@
-# dem/geometry: split-bottom cell, rough walls, periodic boundaries; added to wetgran_dem.
-target_sources(wetgran_dem PRIVATE periodicBoundary.cpp splitBottomCell.cpp particleRadius.cpp)
+# dem/geometry: periodic boundaries, planar walls, particle radii; added to wetgran_dem.
+target_sources(wetgran_dem PRIVATE periodicBoundary.cpp particleRadius.cpp)

@@ -32,7 +32,7 @@ std::vector<T> readColumn(const Hdf5File& file, const std::string& name, std::si
 
 }  // namespace
 
-void writeCheckpoint(const std::string& path, const SimulationState& state, const RunConfig& config) {
+void writeCheckpoint(const std::string& path, const RheometerState& state, const RunConfig& config) {
   const Particles& p = state.particles;
   writeAtomically(path, [&](const std::string& temporary) {
     Hdf5File file(temporary, Hdf5File::Mode::create);
@@ -108,7 +108,7 @@ Checkpoint readCheckpoint(const std::string& path) {
   c.version = file.textAttribute("/metadata", "version");
   c.configText = file.readText("/metadata/config");
 
-  SimulationState& s = c.state;
+  RheometerState& s = c.state;
   const std::int64_t phase = file.integerAttribute("/state", "phase");
   if (phase < 0 || phase > static_cast<std::int64_t>(Phase::done)) {
     throw std::runtime_error(path + ": /state phase " + std::to_string(phase) + " is unknown");

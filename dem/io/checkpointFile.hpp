@@ -1,5 +1,5 @@
 #pragma once
-// HDF5 checkpoints: the complete SimulationState (dem/simulation/simulationState.hpp)
+// HDF5 checkpoints: the complete RheometerState (dem/experiments/splitBottom/rheometerState.hpp)
 // plus the resolved configuration text that made it, so `wetgran-dem resume RUN`
 // needs nothing but the file to continue the same trajectory bit for bit. Written
 // atomically (dem/io/atomicWrite): a kill -9 at any moment leaves either the previous
@@ -7,7 +7,7 @@
 #include <string>
 
 #include "dem/config/parameters.hpp"
-#include "dem/simulation/simulationState.hpp"
+#include "dem/experiments/splitBottom/rheometerState.hpp"
 
 namespace wetgran::dem::io {
 
@@ -15,13 +15,13 @@ inline constexpr const char* checkpointFormat = "wetgran-dem-checkpoint";
 inline constexpr int checkpointFormatVersion = 1;
 
 struct Checkpoint {
-  SimulationState state;
+  RheometerState state;
   std::string configText;  // RunConfig::sourceText of the run (resolved TOML)
   std::string version;     // wetgran version that wrote it
 };
 
 // Writes `state` and `config.sourceText` to `path`, replacing it atomically.
-void writeCheckpoint(const std::string& path, const SimulationState& state, const RunConfig& config);
+void writeCheckpoint(const std::string& path, const RheometerState& state, const RunConfig& config);
 
 // Reads a checkpoint; throws std::runtime_error naming `path` if it is missing,
 // truncated, of another format, or inconsistent.

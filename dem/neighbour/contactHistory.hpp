@@ -14,10 +14,10 @@
 #include <cstdint>
 #include <vector>
 
+#include "dem/core/pairHistory.hpp"
 #include "dem/core/particles.hpp"
 #include "dem/geometry/periodicBoundary.hpp"
 #include "dem/neighbour/neighbourList.hpp"
-#include "dem/simulation/simulationState.hpp"
 
 namespace wetgran::dem {
 

@@ -4,7 +4,7 @@
 // Built from the reference positions of the last rebuild. A pair (i, j) is listed when
 // its surface gap is below `extraRange + skin`, where extraRange covers the longest
 // liquid bridge (s_crit), so bridges are seen until they rupture. The list is rebuilt
-// when some particle has moved more than skin/2 since (DemSystem). Pairs of two
+// when some particle has moved more than skin/2 since (DemEngine). Pairs of two
 // kinematic (wall) particles are not listed.
 //
 // Order: pairs are grouped by their first particle i (CSR, rowStart), i < j in slot

@@ -8,8 +8,8 @@
 #include "dem/interaction/ruptureDistance.hpp"
 #include "dem/interaction/willettFull.hpp"
 #include "dem/interaction/willettSimple.hpp"
-#include "dem/simulation/capillaryValidation.hpp"
-#include "dem/simulation/demSystem.hpp"
+#include "dem/experiments/capillaryBridge/capillaryBridgeValidation.hpp"
+#include "dem/engine/demEngine.hpp"
 
 using namespace wetgran::dem;
 
@@ -62,7 +62,7 @@ TEST(Capillary, PaperValidationMatchesEq11AndRupturesAtEq12) {
 
 TEST(Capillary, BridgeReformsOnlyAtNewContact) {
   const double r = 1e-3, volume = 42e-12;
-  DemSettings s;
+  DemEngineSettings s;
   s.gravity.setZero();
   s.threads = 1;
   s.timeStep = 1e-5;
@@ -80,7 +80,7 @@ TEST(Capillary, BridgeReformsOnlyAtNewContact) {
     p.velocity.push_back(Vec3(k == 0 ? 0.0 : -1e-3, 0.0, 0.0));              // approaching
     p.angularVelocity.push_back(Vec3::Zero());
   }
-  DemSystem sys(s, std::move(p));
+  DemEngine sys(s, std::move(p));
   auto moverIndex = [&]() { return sys.particles().id[0] == 11 ? 0 : 1; };
   auto gap = [&]() {
     const auto& q = sys.particles();

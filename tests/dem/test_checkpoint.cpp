@@ -1,4 +1,4 @@
-// Checkpoints (dem/io/checkpointFile): the whole SimulationState and the configuration
+// Checkpoints (dem/io/checkpointFile): the whole RheometerState and the configuration
 // text survive a round trip bit for bit; a missing, truncated or foreign file is an
 // error naming the file.
 #include <gtest/gtest.h>
@@ -18,11 +18,11 @@ using wetgran::dem::testing::freshFolder;
 namespace {
 
 
-SimulationState randomState(std::size_t n, std::size_t pairs) {
+RheometerState randomState(std::size_t n, std::size_t pairs) {
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   auto vec = [&] { return Vec3(u(rng), u(rng), u(rng)); };
-  SimulationState s;
+  RheometerState s;
   Particles& p = s.particles;
   for (std::size_t k = 0; k < n; ++k) {
     p.id.push_back(5 * k + 1);
@@ -60,7 +60,7 @@ void expectSame(const std::vector<T>& a, const std::vector<T>& b, const char* wh
 TEST(CheckpointFile, StateAndConfigRoundTripBitForBit) {
   const fs::path folder = freshFolder("roundtrip");
   const std::string path = (folder / "checkpoint.h5").string();
-  const SimulationState written = randomState(101, 257);
+  const RheometerState written = randomState(101, 257);
   RunConfig config;
   config.name = "checkpoint test";
   config.sourceText = "name = \"checkpoint test\"\n# \xc3\xa9 unicode survives\n";
@@ -68,7 +68,7 @@ TEST(CheckpointFile, StateAndConfigRoundTripBitForBit) {
   const io::Checkpoint read = io::readCheckpoint(path);
   EXPECT_EQ(read.configText, config.sourceText);
   EXPECT_FALSE(read.version.empty());
-  const SimulationState& s = read.state;
+  const RheometerState& s = read.state;
   EXPECT_EQ(s.phase, written.phase);
   EXPECT_EQ(s.step, written.step);
   EXPECT_EQ(s.time, written.time);

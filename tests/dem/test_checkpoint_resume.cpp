@@ -64,7 +64,7 @@ interval_s = 0.01
 )";
 }
 
-void expectSameState(const SimulationState& a, const SimulationState& b) {
+void expectSameState(const RheometerState& a, const RheometerState& b) {
   ASSERT_EQ(a.step, b.step);
   EXPECT_EQ(a.phase, b.phase);
   EXPECT_EQ(a.time, b.time);

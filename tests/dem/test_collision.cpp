@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "dem/interaction/contactDuration.hpp"
-#include "dem/simulation/demSystem.hpp"
+#include "dem/engine/demEngine.hpp"
 
 using namespace wetgran::dem;
 
@@ -35,10 +35,10 @@ TEST(Collision, PaperParametersMatchClosedForm) {
   const double radius = 1e-3, density = 2000.0;
   const double m = density * 4.0 / 3.0 * M_PI * radius * radius * radius;
   EXPECT_NEAR(m, 8.378e-6, 1e-9);
-  DemSettings s;  // paper defaults: k_n = 110 N/m, gamma_n = 2e-3 kg/s
+  DemEngineSettings s;  // paper defaults: k_n = 110 N/m, gamma_n = 2e-3 kg/s
   s.gravity.setZero();
   s.threads = 1;
-  DemSystem sys(s, twoParticles(radius, density, 0.1));
+  DemEngine sys(s, twoParticles(radius, density, 0.1));
   const double tcClosed = contactDuration(110.0, 2e-3, 0.5 * m);
   const double enClosed = normalRestitution(110.0, 2e-3, 0.5 * m);
   EXPECT_NEAR(tcClosed, 6.14e-4, 0.01 * 6.14e-4);

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <regex>
 
-#include "dem/config/capillaryValidationConfig.hpp"
+#include "dem/experiments/capillaryBridge/capillaryBridgeConfig.hpp"
 #include "dem/config/configReader.hpp"
 
 namespace fs = std::filesystem;

@@ -6,7 +6,7 @@
 
 #include <cstring>
 
-#include "dem/simulation/simulation.hpp"
+#include "dem/experiments/splitBottom/splitBottomRheometer.hpp"
 
 using namespace wetgran::dem;
 
@@ -36,7 +36,7 @@ bool sameBits(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)) == 0;
 }
 
-void expectIdentical(const SimulationState& a, const SimulationState& b) {
+void expectIdentical(const RheometerState& a, const RheometerState& b) {
   ASSERT_EQ(a.particles.id, b.particles.id);
   EXPECT_TRUE(sameBits(a.particles.position, b.particles.position));
   EXPECT_TRUE(sameBits(a.particles.velocity, b.particles.velocity));
@@ -57,7 +57,7 @@ void expectIdentical(const SimulationState& a, const SimulationState& b) {
   EXPECT_EQ(a.wallAngle, b.wallAngle);
 }
 
-std::int64_t runSteps(Simulation& sim, std::int64_t n) {
+std::int64_t runSteps(SplitBottomRheometer& sim, std::int64_t n) {
   std::int64_t done = 0;
   while (done < n && sim.phase() != Phase::done) done += sim.advance(n - done);
   return done;
@@ -66,7 +66,7 @@ std::int64_t runSteps(Simulation& sim, std::int64_t n) {
 }  // namespace
 
 TEST(Determinism, SameRunTwiceOnTwoThreadsIsIdentical) {
-  Simulation a(smallCell()), b(smallCell());
+  SplitBottomRheometer a(smallCell()), b(smallCell());
   runSteps(a, 1200);
   runSteps(b, 1200);
   expectIdentical(a.captureState(), b.captureState());
@@ -75,11 +75,11 @@ TEST(Determinism, SameRunTwiceOnTwoThreadsIsIdentical) {
 TEST(Determinism, ResumeContinuesBitForBit) {
   // Two threads, interrupted at an arbitrary step (not a list rebuild) of the fill.
   const RunConfig c = smallCell();
-  Simulation whole(c);
+  SplitBottomRheometer whole(c);
   runSteps(whole, 777);
-  const SimulationState early = whole.captureState();
+  const RheometerState early = whole.captureState();
   runSteps(whole, 1500 - 777);
-  Simulation resumed(c, early);
+  SplitBottomRheometer resumed(c, early);
   EXPECT_EQ(resumed.step(), 777);
   runSteps(resumed, 1500 - 777);
   expectIdentical(whole.captureState(), resumed.captureState());
@@ -91,13 +91,13 @@ TEST(Determinism, ResumeInTheShearPhaseContinuesBitForBit) {
   c.threads = 1;
   c.protocol.fill = FillMethod::lattice;
   c.protocol.maxSettleTime = 0.003;
-  Simulation whole(c);
+  SplitBottomRheometer whole(c);
   while (whole.phase() != Phase::shear) whole.advance(1000000);
   runSteps(whole, 137);
-  const SimulationState shearing = whole.captureState();
+  const RheometerState shearing = whole.captureState();
   EXPECT_GT(shearing.wallAngle, 0.0);
   runSteps(whole, 300 - 137);
-  Simulation resumed(c, shearing);
+  SplitBottomRheometer resumed(c, shearing);
   EXPECT_EQ(resumed.phase(), Phase::shear);
   runSteps(resumed, 300 - 137);
   expectIdentical(whole.captureState(), resumed.captureState());
@@ -109,7 +109,7 @@ TEST(Protocol, PhasesInOrderAndStopsAtEachChange) {
   c.protocol.fill = FillMethod::lattice;
   c.protocol.maxSettleTime = 0.005;
   c.protocol.shearDuration = 0.005;
-  Simulation sim(c);
+  SplitBottomRheometer sim(c);
   EXPECT_EQ(sim.phase(), Phase::fill);
   EXPECT_GT(sim.freeParticleCount(), 100u);
   EXPECT_GT(sim.particleCount(), sim.freeParticleCount());

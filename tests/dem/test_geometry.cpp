@@ -6,7 +6,7 @@
 #include <random>
 
 #include "dem/geometry/particleRadius.hpp"
-#include "dem/geometry/splitBottomCell.hpp"
+#include "dem/experiments/splitBottom/splitBottomCell.hpp"
 
 using namespace wetgran::dem;
 

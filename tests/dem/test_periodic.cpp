@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "dem/interaction/contactDuration.hpp"
-#include "dem/simulation/demSystem.hpp"
+#include "dem/engine/demEngine.hpp"
 
 using namespace wetgran::dem;
 
@@ -30,8 +30,8 @@ void add(Particles& p, std::uint64_t id, const Vec3& x, const Vec3& v, const Vec
   p.angularVelocity.push_back(w);
 }
 
-DemSettings sector() {
-  DemSettings s;
+DemEngineSettings sector() {
+  DemEngineSettings s;
   s.threads = 1;
   s.gravity.setZero();
   s.periodic.kind = PeriodicKind::rotationalZ;
@@ -39,7 +39,7 @@ DemSettings sector() {
   return s;
 }
 
-std::size_t slotOf(const DemSystem& sys, std::uint64_t id) {
+std::size_t slotOf(const DemEngine& sys, std::uint64_t id) {
   const auto& ids = sys.particles().id;
   return std::size_t(std::find(ids.begin(), ids.end(), id) - ids.begin());
 }
@@ -52,7 +52,7 @@ TEST(SectorPeriodicity, ParticleCrossingTheSeamKeepsSpeedAndAngularMomentum) {
   const Vec3 ePhi(-std::sin(phi), std::cos(phi), 0.0);
   Particles p;
   add(p, 7, x, 0.1 * ePhi + Vec3(0.0, 0.0, 0.01), Vec3(10.0, -20.0, 30.0));
-  DemSystem sys(sector(), std::move(p));
+  DemEngine sys(sector(), std::move(p));
   auto angularMomentumZ = [&]() {
     const Particles& q = sys.particles();
     return kM * q.position[0].cross(q.velocity[0]).z() + kJ * q.angularVelocity[0].z();
@@ -82,12 +82,12 @@ TEST(SectorPeriodicity, ContactAcrossTheSeamEqualsTheSamePairInside) {
     const Vec3 drift(0.0, 0.05, 0.0);  // carries the pair across the seam
     add(p, 0, rotZ(xa, offset), rotZ(drift + Vec3(0.0, 0.0, 0.02), offset), rotZ(Vec3(5.0, 0.0, 40.0), offset));
     add(p, 1, rotZ(xb, offset), rotZ(drift + Vec3(0.01, 0.0, -0.02), offset), rotZ(Vec3(0.0, -30.0, 0.0), offset));
-    DemSettings s = sector();
+    DemEngineSettings s = sector();
     s.contact.tangential.friction = 0.5;
     s.capillary.law = CapillaryLaw::willettSimple;
-    return DemSystem(s, std::move(p));
+    return DemEngine(s, std::move(p));
   };
-  DemSystem seam = build(0.0), inside = build(0.5 * kAlpha);
+  DemEngine seam = build(0.0), inside = build(0.5 * kAlpha);
   double fScale = 0.0;
   std::size_t seamPairs = 0;
   for (int k = 0; k < 3000; ++k) {
@@ -128,9 +128,9 @@ TEST(TimeStep, DefaultIsTcOver50AndAboveTcOver10IsRejected) {
   }
   EXPECT_THROW(chooseTimeStep(-1e-6, 110.0, 2e-3, kM), std::invalid_argument);
   // And through the engine.
-  DemSettings s = sector();
+  DemEngineSettings s = sector();
   s.timeStep = tc / 5.0;
   Particles p;
   add(p, 0, Vec3(0.05, 0.01, 0.0), Vec3::Zero(), Vec3::Zero());
-  EXPECT_THROW(DemSystem(s, std::move(p)), std::invalid_argument);
+  EXPECT_THROW(DemEngine(s, std::move(p)), std::invalid_argument);
 }

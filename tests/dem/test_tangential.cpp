@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "dem/simulation/demSystem.hpp"
+#include "dem/engine/demEngine.hpp"
 
 using namespace wetgran::dem;
 
@@ -33,7 +33,7 @@ struct PushResult {
 
 PushResult push(double gt, int steps) {
   const double r = 1e-3, big = 1.0, m = 8.378e-6;
-  DemSettings s;
+  DemEngineSettings s;
   s.threads = 1;
   s.gravity = Vec3(gt, 0.0, -9.81);
   s.contact.tangential.friction = 0.3;
@@ -41,7 +41,7 @@ PushResult push(double gt, int steps) {
   add(p, 0, Mobility::staticWall, big, 1.0, 1.0, Vec3(0.0, 0.0, -big));
   const double delta0 = m * 9.81 / s.contact.normal.stiffness;
   add(p, 1, Mobility::free, r, m, 1e30, Vec3(0.0, 0.0, r - delta0));
-  DemSystem sys(s, std::move(p));
+  DemEngine sys(s, std::move(p));
   sys.run(steps);
   const auto contacts = sys.contacts();
   EXPECT_EQ(contacts.size(), 1u);
@@ -79,14 +79,14 @@ TEST(Tangential, SticksBelowCoulombLimit) {
 TEST(Tangential, PlanarWallUsesTheSameLaw) {
   // The same push on a planar wall: sliding at mu_C times the normal load.
   const double r = 1e-3, m = 8.378e-6, mu = 0.3;
-  DemSettings s;
+  DemEngineSettings s;
   s.threads = 1;
   s.contact.tangential.friction = mu;
   s.gravity = Vec3(2.0 * mu * 9.81, 0.0, -9.81);
   s.walls.push_back(PlanarWall{Vec3::UnitZ(), 0.0, Vec3::Zero()});
   Particles p;
   add(p, 0, Mobility::free, r, m, 1e30, Vec3(0.0, 0.0, r - m * 9.81 / 110.0));
-  DemSystem sys(s, std::move(p));
+  DemEngine sys(s, std::move(p));
   sys.run(4000);
   // Net force on the sphere: m g_t - mu N along x, N = m g along z balanced.
   const Vec3 f = sys.particles().force[0];
@@ -99,7 +99,7 @@ TEST(Energy, ConservedWithoutDampingAndFriction) {
   // plus elastic (1/2 k delta^2 per contact), stays within 1e-6. Velocity Verlet's
   // energy error is bounded and of order (omega dt)^2: about 2e-4 at the default
   // t_c/50, so this test resolves contacts with dt = t_c/1000.
-  DemSettings s;
+  DemEngineSettings s;
   s.threads = 1;
   s.gravity.setZero();
   s.contact.normal.damping = 0.0;
@@ -123,7 +123,7 @@ TEST(Energy, ConservedWithoutDampingAndFriction) {
         const Vec3 v(std::sin(1.0 + id), std::cos(2.0 + 3 * id), std::sin(5.0 * id));
         add(p, id++, Mobility::free, r, m, 0.4 * m * r * r, x, 1.0 * v);
       }
-  DemSystem sys(s, std::move(p));
+  DemEngine sys(s, std::move(p));
   auto energy = [&]() {
     const Particles& q = sys.particles();
     double e = sys.kineticEnergy();

@@ -2,7 +2,7 @@
 // The paper's validation of the capillary law (section 3.4, Fig. 7; Willett et al.
 // 2000): two equal spheres, R = 2.4 mm, gamma = 20.6 mN/m, theta = 0, bridge volumes
 // 13.6, 31.3 and 74.2 nl, pulled apart at 1 mm/s from touching (s = 0) to beyond
-// rupture, run through the real engine (DemSystem): one sphere glued in place, the
+// rupture, run through the real engine (DemEngine): one sphere glued in place, the
 // other driven at constant speed (its mass is made so large that the bridge cannot
 // change its velocity). Each row is the force the engine computed at that gap.
 #include <vector>

@@ -1,9 +1,10 @@
 #pragma once
-// The generic DEM layer below the split-bottom protocol: particles, the contact laws
-// (Eq. 6-12), a Verlet neighbour list with per-pair history, periodic boundaries
-// (none, a sector about z, or Cartesian in x), optional planar walls, kinematic wall
-// particles, and the time step (Eq. 4-5). Usable alone (the LIGGGHTS peer slab in
-// bench/, the capillary validation) or through Simulation (the split-bottom cell).
+// The DEM engine, knowing nothing of any experiment: particles, the contact laws
+// (Eq. 6-12, dem/interaction), a Verlet neighbour list with per-pair history, periodic
+// boundaries (none, a sector about z, or Cartesian in x), optional planar walls,
+// kinematic wall particles, and the time step (Eq. 4-5). The experiments in
+// dem/experiments drive it (the split-bottom rheometer, the capillary bridge test), as
+// does the LIGGGHTS peer slab in bench/.
 //
 // Threads and determinism: threads own contiguous particle ranges (balanced by pair
 // count at each rebuild); a pair is computed by the owner of its first particle, and
@@ -14,17 +15,17 @@
 #include <memory>
 #include <vector>
 
-#include "dem/config/parameters.hpp"
 #include "dem/core/particles.hpp"
 #include "dem/core/snapshot.hpp"
 #include "dem/geometry/periodicBoundary.hpp"
 #include "dem/geometry/planarWall.hpp"
 #include "dem/integration/velocityVerlet.hpp"
-#include "dem/simulation/simulationState.hpp"
+#include "dem/core/pairHistory.hpp"
+#include "dem/interaction/contactLaws.hpp"
 
 namespace wetgran::dem {
 
-struct DemSettings {
+struct DemEngineSettings {
   ContactParameters contact;
   CapillaryParameters capillary;
   Vec3 gravity = Vec3(0.0, 0.0, -9.81);
@@ -44,30 +45,29 @@ struct DemListState {
   std::int64_t stepsSinceResort = 0;
 };
 
-class DemSystem {
+class DemEngine {
  public:
   // Fresh start: particles in any order; their force/torque are computed here.
-  DemSystem(const DemSettings& settings, Particles particles);
+  DemEngine(const DemEngineSettings& settings, Particles particles);
   // Continuation: particles (with force/torque of the last step), canonical histories
   // and the list state exactly as exported by exportState().
-  DemSystem(const DemSettings& settings, Particles particles,
+  DemEngine(const DemEngineSettings& settings, Particles particles,
             const std::vector<PairHistory>& histories, const DemListState& list);
-  ~DemSystem();
-  DemSystem(DemSystem&&) noexcept;
-  DemSystem& operator=(DemSystem&&) noexcept;
+  ~DemEngine();
+  DemEngine(DemEngine&&) noexcept;
+  DemEngine& operator=(DemEngine&&) noexcept;
 
   void step();                   // one time step
   void run(std::int64_t steps);  // `steps` time steps
 
   const Particles& particles() const;
-  // Direct access for set-up (e.g. setting velocities); call refreshForces() after
-  // moving particles or changing the walls' motion so that the next step is consistent.
+  // Direct access for set-up between steps (e.g. setting velocities); the next step
+  // starts from what is there. Moving particles by more than half the skin is not
+  // seen until the next list rebuild.
   Particles& mutableParticles();
-  void refreshForces();  // rebuild the list and recompute forces at the current state
 
   void setWallMotion(const WallMotion& motion);  // takes effect from the next step
   const WallMotion& wallMotion() const;
-  void setWallVelocity(std::size_t wall, const Vec3& velocity);  // planar wall's surface
 
   double timeStep() const;
   double time() const;          // simulated time since construction (or as restored)
@@ -79,7 +79,6 @@ class DemSystem {
   // Diagnostics.
   double kineticEnergy() const;  // translational + rotational, free particles [J]
   std::size_t freeParticleCount() const;
-  std::size_t pairCount() const;        // listed pairs
   std::size_t contactCount() const;     // pairs with delta > 0 (incl. wall particles)
   std::size_t bridgeCount() const;      // intact capillary bridges
   std::size_t rebuildCount() const;

@@ -1,12 +1,13 @@
-// The split-bottom protocol on top of DemSystem: build the cell, fill, settle, shear.
-#include "dem/simulation/simulation.hpp"
+// The split-bottom rheometer (paper section 3.5), an experiment driving the engine
+// (dem/engine): build the cell, fill, settle, shear.
+#include "dem/experiments/splitBottom/splitBottomRheometer.hpp"
 
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 
-#include "dem/geometry/splitBottomCell.hpp"
-#include "dem/simulation/demSystem.hpp"
+#include "dem/experiments/splitBottom/splitBottomCell.hpp"
+#include "dem/engine/demEngine.hpp"
 
 namespace wetgran::dem {
 
@@ -32,8 +33,8 @@ void checkCell(const RunConfig& c) {
   if (!m.str().empty()) throw std::invalid_argument(m.str());
 }
 
-DemSettings settingsFor(const RunConfig& c) {
-  DemSettings s;
+DemEngineSettings settingsFor(const RunConfig& c) {
+  DemEngineSettings s;
   s.contact = c.material.contact;
   s.capillary = c.material.capillary;
   s.gravity = Vec3(0.0, 0.0, -kGravity);
@@ -53,6 +54,9 @@ DemSettings settingsFor(const RunConfig& c) {
   return s;
 }
 
+// The fill lasts as long as a free fall from its top: t = sqrt(2 z_top / g).
+double fillDurationFrom(double fillTop) { return std::sqrt(2.0 * fillTop / kGravity); }
+
 // Builds the particles of a fresh run; returns the top of the fill (for its duration).
 Particles buildCell(const RunConfig& c, double& fillTop) {
   Particles p;
@@ -65,11 +69,24 @@ Particles buildCell(const RunConfig& c, double& fillTop) {
   return p;
 }
 
+// The fill duration a resumed run needs: none after the fill (it is read only during
+// the fill phase), else the state's own. Only a fill-phase state without it (the
+// checkpoint file does not store it yet, dem/io/checkpointFile) makes the fill's
+// positions be drawn again, the free particles alone (not the walls, not the engine).
+double resumedFillDuration(const RunConfig& c, const RheometerState& state) {
+  if (state.phase != Phase::fill) return 0.0;
+  if (state.fillDuration > 0.0) return state.fillDuration;
+  Particles fill;
+  std::uint64_t nextId = 0;
+  const std::size_t n = fillParticleCount(c.cell, c.material, kPacking);
+  return fillDurationFrom(addFillParticles(c.cell, c.material, c.protocol, n, fill, nextId));
+}
+
 }  // namespace
 
-struct Simulation::Impl {
+struct SplitBottomRheometer::Impl {
   RunConfig config;
-  std::unique_ptr<DemSystem> dem;
+  std::unique_ptr<DemEngine> dem;
   Phase phase = Phase::fill;
   double phaseStart = 0.0;
   double wallAngle = 0.0;
@@ -123,28 +140,27 @@ struct Simulation::Impl {
   }
 };
 
-Simulation::Simulation(const RunConfig& config) : impl_(new Impl) {
+SplitBottomRheometer::SplitBottomRheometer(const RunConfig& config) : impl_(new Impl) {
   checkCell(config);
   impl_->config = config;
   double fillTop = 0.0;
   Particles p = buildCell(config, fillTop);
-  impl_->fillDuration = std::sqrt(2.0 * fillTop / kGravity);
-  impl_->dem.reset(new DemSystem(settingsFor(config), std::move(p)));
+  impl_->fillDuration = fillDurationFrom(fillTop);
+  impl_->dem.reset(new DemEngine(settingsFor(config), std::move(p)));
   impl_->freeCount = impl_->dem->freeParticleCount();
 }
 
-Simulation::Simulation(const RunConfig& config, const SimulationState& state) : impl_(new Impl) {
+SplitBottomRheometer::SplitBottomRheometer(const RunConfig& config, const RheometerState& state)
+    : impl_(new Impl) {
   checkCell(config);
   impl_->config = config;
-  double fillTop = 0.0;
-  buildCell(config, fillTop);  // only for the fill duration, which the state does not hold
-  impl_->fillDuration = std::sqrt(2.0 * fillTop / kGravity);
-  DemSettings s = settingsFor(config);
+  impl_->fillDuration = resumedFillDuration(config, state);
+  DemEngineSettings s = settingsFor(config);
   s.wallMotion.angularVelocity = state.phase == Phase::shear ? impl_->omega() : 0.0;
   DemListState list;
   list.reference = state.neighbourReference;
   list.stepsSinceResort = state.stepsSinceResort;
-  impl_->dem.reset(new DemSystem(s, state.particles, state.histories, list));
+  impl_->dem.reset(new DemEngine(s, state.particles, state.histories, list));
   impl_->dem->setTime(state.time);
   impl_->dem->setStepCount(state.step);
   impl_->phase = state.phase;
@@ -153,11 +169,11 @@ Simulation::Simulation(const RunConfig& config, const SimulationState& state) : 
   impl_->freeCount = impl_->dem->freeParticleCount();
 }
 
-Simulation::~Simulation() = default;
-Simulation::Simulation(Simulation&&) noexcept = default;
-Simulation& Simulation::operator=(Simulation&&) noexcept = default;
+SplitBottomRheometer::~SplitBottomRheometer() = default;
+SplitBottomRheometer::SplitBottomRheometer(SplitBottomRheometer&&) noexcept = default;
+SplitBottomRheometer& SplitBottomRheometer::operator=(SplitBottomRheometer&&) noexcept = default;
 
-std::int64_t Simulation::advance(std::int64_t steps) {
+std::int64_t SplitBottomRheometer::advance(std::int64_t steps) {
   std::int64_t taken = 0;
   Impl& m = *impl_;
   while (taken < steps && m.phase != Phase::done) {
@@ -169,24 +185,25 @@ std::int64_t Simulation::advance(std::int64_t steps) {
   return taken;
 }
 
-Phase Simulation::phase() const { return impl_->phase; }
-std::int64_t Simulation::step() const { return impl_->dem->stepCount(); }
-double Simulation::time() const { return impl_->dem->time(); }
-double Simulation::phaseTime() const { return impl_->dem->time() - impl_->phaseStart; }
-double Simulation::timeStep() const { return impl_->dem->timeStep(); }
-double Simulation::kineticEnergy() const { return impl_->dem->kineticEnergy(); }
-std::size_t Simulation::particleCount() const { return impl_->dem->particles().size(); }
-std::size_t Simulation::freeParticleCount() const { return impl_->freeCount; }
-const RunConfig& Simulation::config() const { return impl_->config; }
+Phase SplitBottomRheometer::phase() const { return impl_->phase; }
+std::int64_t SplitBottomRheometer::step() const { return impl_->dem->stepCount(); }
+double SplitBottomRheometer::time() const { return impl_->dem->time(); }
+double SplitBottomRheometer::phaseTime() const { return impl_->dem->time() - impl_->phaseStart; }
+double SplitBottomRheometer::timeStep() const { return impl_->dem->timeStep(); }
+double SplitBottomRheometer::kineticEnergy() const { return impl_->dem->kineticEnergy(); }
+std::size_t SplitBottomRheometer::particleCount() const { return impl_->dem->particles().size(); }
+std::size_t SplitBottomRheometer::freeParticleCount() const { return impl_->freeCount; }
+const RunConfig& SplitBottomRheometer::config() const { return impl_->config; }
 
-SimulationState Simulation::captureState() const {
-  SimulationState s;
+RheometerState SplitBottomRheometer::captureState() const {
+  RheometerState s;
   s.particles = impl_->dem->particles();
   s.histories = impl_->dem->histories();
   s.phase = impl_->phase;
   s.step = impl_->dem->stepCount();
   s.time = impl_->dem->time();
   s.phaseStartTime = impl_->phaseStart;
+  s.fillDuration = impl_->phase == Phase::fill ? impl_->fillDuration : 0.0;
   s.wallAngle = impl_->wallAngle;
   const DemListState list = impl_->dem->listState();
   s.neighbourReference = list.reference;
@@ -194,7 +211,7 @@ SimulationState Simulation::captureState() const {
   return s;
 }
 
-Snapshot Simulation::snapshot() const {
+Snapshot SplitBottomRheometer::snapshot() const {
   const Impl& m = *impl_;
   const Particles& p = m.dem->particles();
   Snapshot s;

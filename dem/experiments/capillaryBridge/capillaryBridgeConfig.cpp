@@ -1,4 +1,4 @@
-#include "dem/config/capillaryValidationConfig.hpp"
+#include "dem/experiments/capillaryBridge/capillaryBridgeConfig.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,25 +1,26 @@
 #pragma once
-// The DEM engine's one entry point: a split-bottom cell configured by data (RunConfig),
-// advanced step by step through fill -> settle -> shear. The command-line driver
-// (dem/app) owns output, progress, checkpoints and signals; this class owns physics.
+// The split-bottom rheometer, an experiment on the DEM engine (dem/engine/demEngine):
+// a split-bottom cell configured by data (RunConfig), advanced step by step through
+// fill -> settle -> shear. The command-line driver (dem/app) owns output, progress,
+// checkpoints and signals; this class owns the protocol.
 #include <cstdint>
 #include <memory>
 
 #include "dem/config/parameters.hpp"
 #include "dem/core/snapshot.hpp"
-#include "dem/simulation/simulationState.hpp"
+#include "dem/experiments/splitBottom/rheometerState.hpp"
 
 namespace wetgran::dem {
 
-class Simulation {
+class SplitBottomRheometer {
  public:
   // Builds the cell (rough walls of glued particles) and inserts the particles.
-  explicit Simulation(const RunConfig& config);
+  explicit SplitBottomRheometer(const RunConfig& config);
   // Continues from a checkpointed state; the config must be the one that made it.
-  Simulation(const RunConfig& config, const SimulationState& state);
-  ~Simulation();
-  Simulation(Simulation&&) noexcept;
-  Simulation& operator=(Simulation&&) noexcept;
+  SplitBottomRheometer(const RunConfig& config, const RheometerState& state);
+  ~SplitBottomRheometer();
+  SplitBottomRheometer(SplitBottomRheometer&&) noexcept;
+  SplitBottomRheometer& operator=(SplitBottomRheometer&&) noexcept;
 
   // Advances up to `steps` time steps; stops early at a phase change so the driver
   // sees every transition. Returns the number of steps taken.
@@ -34,7 +35,7 @@ class Simulation {
   std::size_t particleCount() const;   // all, walls included
   std::size_t freeParticleCount() const;
 
-  SimulationState captureState() const;  // for checkpoints
+  RheometerState captureState() const;  // for checkpoints
   Snapshot snapshot() const;             // positions, velocities, contacts (for output/CG)
   const RunConfig& config() const;
 

@@ -1,4 +1,4 @@
-#include "dem/geometry/splitBottomCell.hpp"
+#include "dem/experiments/splitBottom/splitBottomCell.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,10 +1,10 @@
-#include "dem/simulation/capillaryValidation.hpp"
+#include "dem/experiments/capillaryBridge/capillaryBridgeValidation.hpp"
 
 #include <cmath>
 #include <stdexcept>
 
 #include "dem/interaction/ruptureDistance.hpp"
-#include "dem/simulation/demSystem.hpp"
+#include "dem/engine/demEngine.hpp"
 
 namespace wetgran::dem {
 
@@ -15,7 +15,7 @@ std::vector<CapillaryValidationRow> runCapillaryValidation(const CapillaryValida
   std::vector<CapillaryValidationRow> rows;
   const double r = setup.radius;
   for (double volume : setup.bridgeVolumes) {
-    DemSettings s;
+    DemEngineSettings s;
     s.gravity.setZero();
     s.threads = 1;
     s.timeStep = setup.timeStep;
@@ -36,7 +36,7 @@ std::vector<CapillaryValidationRow> runCapillaryValidation(const CapillaryValida
       p.velocity.push_back(Vec3(k == 0 ? 0.0 : setup.separationSpeed, 0.0, 0.0));
       p.angularVelocity.push_back(Vec3::Zero());
     }
-    DemSystem sys(s, std::move(p));
+    DemEngine sys(s, std::move(p));
     const double sCrit =
         ruptureDistance(r, volume, setup.contactAngle);  // Eq. 12 (equal spheres)
     auto row = [&]() {

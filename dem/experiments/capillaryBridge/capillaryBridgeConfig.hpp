@@ -6,7 +6,7 @@
 // file, line, key and allowed range.
 #include <string>
 
-#include "dem/simulation/capillaryValidation.hpp"
+#include "dem/experiments/capillaryBridge/capillaryBridgeValidation.hpp"
 
 namespace wetgran::dem {
 

@@ -1,0 +1,260 @@
+// The engine: the state of a DEM run and its time step (Eq. 4-5). Its pieces, one job
+// each: engineSetUp (checks and choices at start), particleOrder (wrapping, sorting),
+// neighbour/ (lists, histories), wallContacts, threadRanges, forceSums (pair kernel and
+// walls into the particles' sums), contactRecords (for coarse graining).
+#include "dem/engine/demEngine.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "dem/engine/contactRecords.hpp"
+#include "dem/engine/engineSetUp.hpp"
+#include "dem/engine/forceSums.hpp"
+#include "dem/engine/particleOrder.hpp"
+#include "dem/engine/threadRanges.hpp"
+#include "dem/engine/wallContacts.hpp"
+#include "dem/interaction/pairForceKernel.hpp"
+#include "dem/neighbour/contactHistory.hpp"
+#include "dem/neighbour/neighbourList.hpp"
+
+namespace wetgran::dem {
+
+struct DemEngine::Impl {
+  DemEngineSettings s;
+  Particles p;
+  PairLaw law;
+  ImageTable images;
+  double dt = 0.0;
+  double time = 0.0;
+  std::int64_t steps = 0;
+  int nThreads = 1;
+  double extraRange = 0.0;  // the laws' reach beyond touching (contactLaws.hpp)
+  bool withRolling = false, withTorsion = false;
+
+  NeighbourList list;
+  PairHistoryArrays hist;
+  WallContactList wallList;
+  std::vector<Vec3> reference;  // positions at the last rebuild
+  std::int64_t stepsSinceResort = 0;
+  std::size_t rebuilds = 0;
+
+  ThreadRanges ranges;
+  ForceSums sums;
+  std::vector<char> moved;  // per range: moved beyond skin/2 this step
+
+  void setUp() {
+    checkParticles(p);
+    if (p.force.size() != p.size()) p.force.assign(p.size(), Vec3::Zero());
+    if (p.torque.size() != p.size()) p.torque.assign(p.size(), Vec3::Zero());
+    checkPlanarWalls(s.walls);
+    dt = chooseEngineTimeStep(s, p);
+    law = enginePairLaw(s, p, dt);
+    images = ImageTable(s.periodic);
+    withRolling = s.contact.rolling.stiffness > 0.0;
+    withTorsion = s.contact.torsion.stiffness > 0.0;
+    extraRange = extraInteractionRange(s, p);
+    if (!(s.skin > 0.0)) throw std::invalid_argument("DemEngine: the neighbour skin must be > 0");
+    nThreads = s.threads > 0 ? s.threads : omp_get_max_threads();
+    sums = ForceSums(nThreads);
+    checkPeriodic(s.periodic, p, listingCutOff(p, extraRange, s.skin));
+  }
+
+  // Builds the list from `reference` (which must equal the positions at the rebuild).
+  void buildFromReference(const std::vector<PairHistory>& records) {
+    NeighbourSearchInput in;
+    in.positions = &reference;
+    in.radius = &p.radius;
+    in.mobility = &p.mobility;
+    in.periodic = s.periodic;
+    in.extraRange = extraRange;
+    in.skin = s.skin;
+    list = buildNeighbourList(in);
+    wallList = findWallContacts(p, reference, s.walls, s.skin);
+    distributeHistories(records, list, hist, wallList, p.id, images, withRolling, withTorsion);
+    ranges = balancedRanges(list, wallList, p.size(), nThreads);
+    ++rebuilds;
+  }
+
+  void rebuild(bool forceResort) {
+    std::vector<PairHistory> records;
+    harvestHistories(list, hist, wallList, p.id, images, records);
+    std::vector<std::uint64_t> ids;
+    std::vector<std::uint8_t> codes;
+    wrapIntoHomeCell(p, s.periodic, images, ids, codes);
+    rotateWrappedHistories(records, ids, codes, images);
+    if (forceResort || (s.resortInterval > 0 && stepsSinceResort >= s.resortInterval)) {
+      sortIntoCellOrder(p, listingCutOff(p, extraRange, s.skin));
+      stepsSinceResort = 0;
+    }
+    reference = p.position;
+    buildFromReference(records);
+  }
+
+  // Whether a particle of slots [lo, hi) has moved more than skin/2 since the rebuild.
+  bool movedBeyondHalfSkin(std::size_t lo, std::size_t hi) const {
+    const double lim = 0.25 * s.skin * s.skin;  // (skin/2)^2
+    bool moved = false;
+    for (std::size_t i = lo; i < hi; ++i) moved |= (p.position[i] - reference[i]).squaredNorm() > lim;
+    return moved;
+  }
+
+  ForceSumsInput forceInput() {
+    ForceSumsInput in;
+    in.list = &list;
+    in.histories = &hist;
+    in.wallContacts = &wallList;
+    in.walls = &s.walls;
+    in.images = &images;
+    in.law = &law;
+    in.contact = &s.contact;
+    in.ranges = &ranges;
+    in.gravity = s.gravity;
+    in.withRolling = withRolling;
+    in.withTorsion = withTorsion;
+    return in;
+  }
+
+  void computeForces() {
+    const ForceSumsInput in = forceInput();
+#pragma omp parallel num_threads(nThreads)
+    sums.computeInRegion(p, in, omp_get_thread_num(), omp_get_num_threads());
+  }
+
+  // One time step in one parallel region (each fork/join wakes the other threads, which
+  // costs as much as a small system's whole step): kick-drift of each thread's ranges,
+  // one barrier to agree whether the list must be rebuilt, the rebuild by one thread,
+  // forces, then the closing kick of each range as soon as its sums are complete.
+  void step() {
+    const WallMotion motion = s.wallMotion;
+    moved.assign(nThreads, 0);
+    const ForceSumsInput in = forceInput();  // points at the members, valid across a rebuild
+#pragma omp parallel num_threads(nThreads)
+    {
+      const int nt = omp_get_num_threads(), tid = omp_get_thread_num();
+      for (int t = tid; t < nThreads; t += nt) {
+        kickDrift(p, ranges.particles[t], ranges.particles[t + 1], dt, motion);
+        moved[t] = movedBeyondHalfSkin(ranges.particles[t], ranges.particles[t + 1]);
+      }
+#pragma omp barrier
+      // Every thread reads the same flags, so all take the same branch.
+      if (std::find(moved.begin(), moved.end(), 1) != moved.end()) {
+#pragma omp single
+        rebuild(false);  // ends with a barrier: the new ranges are seen by all
+      }
+      sums.computeInRegion(p, in, tid, nt);
+      for (int t = tid; t < nThreads; t += nt) kick(p, ranges.particles[t], ranges.particles[t + 1], dt);
+    }
+    time += dt;
+    ++steps;
+    ++stepsSinceResort;
+  }
+
+  void setKinematics() {
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.mobility[i] != Mobility::free)
+        applyWallMotion(s.wallMotion, p.mobility[i], p.position[i], p.velocity[i], p.angularVelocity[i]);
+  }
+};
+
+DemEngine::DemEngine(const DemEngineSettings& settings, Particles particles) : impl_(new Impl) {
+  impl_->s = settings;
+  impl_->p = std::move(particles);
+  impl_->setUp();
+  impl_->setKinematics();
+  impl_->ranges = singleRange(impl_->p.size(), impl_->nThreads);
+  impl_->rebuild(true);
+  impl_->computeForces();
+}
+
+DemEngine::DemEngine(const DemEngineSettings& settings, Particles particles,
+                     const std::vector<PairHistory>& histories, const DemListState& list)
+    : impl_(new Impl) {
+  impl_->s = settings;
+  impl_->p = std::move(particles);
+  impl_->setUp();
+  if (list.reference.size() != impl_->p.size())
+    throw std::invalid_argument("DemEngine: the list state does not match the particles");
+  impl_->reference = list.reference;
+  impl_->stepsSinceResort = list.stepsSinceResort;
+  impl_->buildFromReference(histories);
+  impl_->rebuilds = 0;
+}
+
+DemEngine::~DemEngine() = default;
+DemEngine::DemEngine(DemEngine&&) noexcept = default;
+DemEngine& DemEngine::operator=(DemEngine&&) noexcept = default;
+
+void DemEngine::step() { impl_->step(); }
+void DemEngine::run(std::int64_t n) {
+  for (std::int64_t k = 0; k < n; ++k) impl_->step();
+}
+
+const Particles& DemEngine::particles() const { return impl_->p; }
+Particles& DemEngine::mutableParticles() { return impl_->p; }
+
+void DemEngine::setWallMotion(const WallMotion& motion) {
+  impl_->s.wallMotion = motion;
+  impl_->setKinematics();
+}
+const WallMotion& DemEngine::wallMotion() const { return impl_->s.wallMotion; }
+
+double DemEngine::timeStep() const { return impl_->dt; }
+double DemEngine::time() const { return impl_->time; }
+void DemEngine::setTime(double t) { impl_->time = t; }
+std::int64_t DemEngine::stepCount() const { return impl_->steps; }
+void DemEngine::setStepCount(std::int64_t steps) { impl_->steps = steps; }
+int DemEngine::threads() const { return impl_->nThreads; }
+
+double DemEngine::kineticEnergy() const {
+  const Particles& p = impl_->p;
+  double e = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.mobility[i] == Mobility::free)
+      e += 0.5 * (p.mass[i] * p.velocity[i].squaredNorm() +
+                  p.inertia[i] * p.angularVelocity[i].squaredNorm());
+  return e;
+}
+
+std::size_t DemEngine::freeParticleCount() const {
+  return std::size_t(std::count(impl_->p.mobility.begin(), impl_->p.mobility.end(), Mobility::free));
+}
+std::size_t DemEngine::rebuildCount() const { return impl_->rebuilds; }
+
+std::size_t DemEngine::contactCount() const {
+  return touchingPairCount(impl_->p, impl_->list, impl_->images);
+}
+
+std::size_t DemEngine::bridgeCount() const {
+  return std::size_t(std::count(impl_->hist.bridge.begin(), impl_->hist.bridge.end(), 1));
+}
+
+std::size_t DemEngine::memoryBytes() const {
+  const Impl& m = *impl_;
+  const std::size_t n = m.p.size(), np = m.list.size();
+  const std::size_t perParticle = 8 + 1 + 3 * 8 + 6 * 24 + 24;  // arrays + reference
+  const std::size_t perPair = 4 + 4 + 1 + 24 + 1 + (m.withRolling ? 24 : 0) + (m.withTorsion ? 24 : 0);
+  return n * perParticle + np * perPair + (n + 1) * sizeof(std::size_t) +
+         m.wallList.size() * (4 + 2 + 24);
+}
+
+std::vector<PairHistory> DemEngine::histories() const {
+  std::vector<PairHistory> out;
+  harvestHistories(impl_->list, impl_->hist, impl_->wallList, impl_->p.id, impl_->images, out);
+  sortHistories(out);
+  return out;
+}
+
+DemListState DemEngine::listState() const {
+  DemListState s;
+  s.reference = impl_->reference;
+  s.stepsSinceResort = impl_->stepsSinceResort;
+  return s;
+}
+
+std::vector<ContactRecord> DemEngine::contacts() const {
+  return contactRecords(impl_->p, impl_->list, impl_->hist, impl_->images, impl_->law);
+}
+
+}  // namespace wetgran::dem

@@ -1,0 +1,8 @@
+# dem/experiments: the set-ups that drive the engine (dem/engine); added to wetgran_dem.
+# splitBottom: the paper's rheometer (cell, fill, settle, shear).
+# capillaryBridge: the paper's two-sphere validation of the capillary law.
+target_sources(wetgran_dem PRIVATE
+  splitBottom/splitBottomCell.cpp
+  splitBottom/splitBottomRheometer.cpp
+  capillaryBridge/capillaryBridgeValidation.cpp
+  capillaryBridge/capillaryBridgeConfig.cpp)
