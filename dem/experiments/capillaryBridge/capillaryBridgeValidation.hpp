@@ -2,7 +2,7 @@
 // The paper's validation of the capillary law (section 3.4, Fig. 7; Willett et al.
 // 2000): two equal spheres, R = 2.4 mm, gamma = 20.6 mN/m, theta = 0, bridge volumes
 // 13.6, 31.3 and 74.2 nl, pulled apart at 1 mm/s from touching (s = 0) to beyond
-// rupture, run through the real engine (DemSystem): one sphere glued in place, the
+// rupture, run through the real engine (DemEngine): one sphere glued in place, the
 // other driven at constant speed (its mass is made so large that the bridge cannot
 // change its velocity). Each row is the force the engine computed at that gap.
 #include <vector>
@@ -14,7 +14,7 @@ namespace wetgran::dem {
 struct CapillaryValidationSetup {
   double radius = 2.4e-3;                             // [m]
   double surfaceTension = 20.6e-3;                    // [N/m]
-  double contactAngleDeg = 0.0;                       // [deg]
+  double contactAngle = 0.0;                          // theta [rad] (key contact_angle_deg)
   std::vector<double> bridgeVolumes = {13.6e-12, 31.3e-12, 74.2e-12};  // [m^3]
   double separationSpeed = 1e-3;                      // [m/s]
   double timeStep = 1e-5;                             // [s]
