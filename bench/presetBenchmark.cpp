@@ -10,6 +10,7 @@
 
 #include "bench/machine.hpp"
 #include "dem/config/configReader.hpp"
+#include "dem/config/configWriter.hpp"
 #include "dem/io/checkpointFile.hpp"
 #include "dem/simulation/simulation.hpp"
 
@@ -65,7 +66,7 @@ PresetBenchResult runPresetBenchmark(const std::string& name, const PresetBenchO
   dem::RunConfig config = dem::loadConfig(o.casesDir + "/" + name + ".toml");
   config.protocol.maxSettleTime = std::min(config.protocol.maxSettleTime, o.maxSettleTime);
   config.threads = o.threads.back();
-  config = dem::normaliseConfig(config);
+  config = dem::withResolvedText(config);
 
   // The start state, from the cache where it was made by the same configuration.
   namespace fs = std::filesystem;

@@ -6,6 +6,7 @@ add_library(wetgran_dem_app STATIC
   outputSchedule.cpp
   progressMeter.cpp
   runDriver.cpp
+  runLoop.cpp
   snapshotList.cpp
   stopSignal.cpp)
 target_include_directories(wetgran_dem_app PUBLIC ${PROJECT_SOURCE_DIR})

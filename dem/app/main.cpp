@@ -83,7 +83,7 @@ int main(int argc, char** argv) {
     if (*check) {
       const RunConfig c = loadConfig(config);
       if (print) {
-        std::cout << c.sourceText;
+        std::cout << c.sourceText;  // the resolved text, as a run writes it
       } else {
         std::cout << config << ": valid (run '" << c.name << "')" << std::endl;
       }

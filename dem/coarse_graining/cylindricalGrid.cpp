@@ -39,13 +39,13 @@ CylindricalGrid CylindricalGrid::fromConfig(const RunConfig& config) {
   const double height = gridHeightFactor * cell.fillHeight;
   if (!(avg.verticalCellSize > 0.0) || avg.verticalCellSize > height)
     badKey("averaging.vertical_cell_size_mm", avg.verticalCellSize * mm, "must lie in (0, 1.25 x cell.fill_height_mm]");
-  if (!(cell.sectorAngleDeg > 0.0) || cell.sectorAngleDeg > 360.0)
-    badKey("cell.sector_angle_deg", cell.sectorAngleDeg, "must lie in (0, 360]");
+  if (!(cell.sectorAngle.degrees() > 0.0) || cell.sectorAngle.degrees() > 360.0)
+    badKey("cell.sector_angle_deg", cell.sectorAngle.degrees(), "must lie in (0, 360]");
   // Round to whole cells: the radial size so that cells end exactly at both walls.
   const auto nr = static_cast<std::size_t>(std::max(1.0, std::round(gap / avg.radialCellSize)));
   const auto nz = static_cast<std::size_t>(std::max(1.0, std::ceil(height / avg.verticalCellSize - 1e-9)));
   return CylindricalGrid(cell.innerRadius, gap / static_cast<double>(nr), nr, 0.0,
-                         avg.verticalCellSize, nz, cell.sectorAngleDeg * pi / 180.0);
+                         avg.verticalCellSize, nz, cell.sectorAngle.radians());
 }
 
 double CylindricalGrid::cellVolume(std::size_t cell) const {

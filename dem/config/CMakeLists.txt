@@ -1,7 +1,8 @@
 # dem/config: the TOML reader and writer of RunConfig (parameters.hpp), validated
-# against one list of keys (configKeys).
+# against one list of keys (configKeys) and one list of consistency rules (configRules).
 target_sources(wetgran_dem PRIVATE
   capillaryValidationConfig.cpp
   configKeys.cpp
   configReader.cpp
+  configRules.cpp
   configWriter.cpp)

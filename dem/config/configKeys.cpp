@@ -36,6 +36,23 @@ KeySpec realKey(std::string path, std::string unit, double toSI, double min, boo
   return k;
 }
 
+// A real key in degrees held as an Angle: converted to radians here, once.
+KeySpec angleKey(std::string path, double min, bool minOpen, double max, bool maxOpen,
+                 std::string description, std::function<Angle&(RunConfig&)> field) {
+  KeySpec k;
+  k.path = std::move(path);
+  k.type = KeyType::real;
+  k.unit = "degree";
+  k.min = min;
+  k.minOpen = minOpen;
+  k.max = max;
+  k.maxOpen = maxOpen;
+  k.description = std::move(description);
+  k.set = [field](RunConfig& c, const KeyValue& v) { field(c) = Angle::fromDegrees(std::get<double>(v)); };
+  k.get = [field](const RunConfig& c) { return KeyValue(field(const_cast<RunConfig&>(c)).degrees()); };
+  return k;
+}
+
 KeySpec integerKey(std::string path, std::string unit, double min, double max,
                    std::string description, std::function<void(RunConfig&, std::int64_t)> set,
                    std::function<std::int64_t(const RunConfig&)> get) {
@@ -182,9 +199,9 @@ std::vector<KeySpec> makeKeys() {
        &CellGeometry::outerRadius);
   cell("fill_height_mm", "mm", mm, 0, open, 1e5, "height of the settled packing (target)",
        &CellGeometry::fillHeight);
-  cell("sector_angle_deg", "degree", 1, 0, open, 360,
-       "360 = full ring; less = sector with rotational periodic boundaries",
-       &CellGeometry::sectorAngleDeg);
+  keys.push_back(angleKey("cell.sector_angle_deg", 0, open, 360, closed,
+                          "360 = full ring; less = sector with rotational periodic boundaries",
+                          [](RunConfig& c) -> Angle& { return c.cell.sectorAngle; }));
   cell("rotation_frequency_hz", "Hz", 1, 0, closed, 100,
        "f, rotation of the outer cylinder and the bottom ring r > r_s",
        &CellGeometry::rotationFrequency);

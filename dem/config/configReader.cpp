@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "dem/config/configKeys.hpp"
+#include "dem/config/configRules.hpp"
 #include "dem/config/configWriter.hpp"
 
 namespace wetgran::dem {
@@ -24,11 +25,7 @@ using config::KeyValue;
 namespace {
 
 // Where a value was written, for messages.
-struct Origin {
-  std::string file;
-  std::size_t line = 0;
-  std::string where() const { return file + ":" + std::to_string(line) + ": "; }
-};
+using Origin = config::KeyOrigin;
 
 struct Entry {
   KeyValue value;
@@ -251,61 +248,6 @@ FlatConfig readFlat(const std::string& text, const std::string& file, std::vecto
   return flat;
 }
 
-std::string shown(const KeySpec& key, const FlatConfig& flat, const RunConfig& config) {
-  const auto it = flat.find(key.path);
-  const std::string value = config::formatValue(key, key.get(config));
-  if (it == flat.end()) return key.path + " = " + value + " (default)";
-  return key.path + " = " + value + " (" + it->second.origin.file + ":" +
-         std::to_string(it->second.origin.line) + ")";
-}
-
-Origin originOf(const FlatConfig& flat, const std::string& path, const std::string& file) {
-  const auto it = flat.find(path);
-  return it == flat.end() ? Origin{file, 1} : it->second.origin;
-}
-
-// Checks that involve more than one key; each message names every key involved.
-void checkConsistency(const RunConfig& c, const FlatConfig& flat, const std::string& file) {
-  auto key = [](const char* path) { return *findKey(path); };
-  auto require = [&](bool ok, const char* mainKey, const std::string& what) {
-    if (!ok) throw ConfigError(originOf(flat, mainKey, file).where() + what);
-  };
-  auto pair = [&](const char* a, const char* relation, const char* b) {
-    return shown(key(a), flat, c) + " must be " + relation + " " + shown(key(b), flat, c);
-  };
-  require(c.cell.innerRadius < c.cell.splitRadius, "cell.split_radius_mm",
-          pair("cell.inner_radius_mm", "less than", "cell.split_radius_mm"));
-  require(c.cell.splitRadius < c.cell.outerRadius, "cell.split_radius_mm",
-          pair("cell.split_radius_mm", "less than", "cell.outer_radius_mm"));
-  require(c.averaging.start < c.averaging.end, "averaging.end_s",
-          pair("averaging.start_s", "less than", "averaging.end_s"));
-  if (c.averaging.online) {
-    require(c.averaging.end <= c.protocol.shearDuration, "averaging.end_s",
-            pair("averaging.end_s", "at most", "protocol.shear_duration_s") +
-                " when averaging.online = true");
-  }
-  if (c.output.writeSnapshots) {
-    require(c.output.snapshotStart <= c.protocol.shearDuration, "output.snapshot_start_s",
-            pair("output.snapshot_start_s", "at most", "protocol.shear_duration_s") +
-                " (or set output.snapshots = false)");
-  }
-  require(!(c.material.distribution == RadiusDistribution::monodisperse &&
-            c.material.polydispersity > 0.0),
-          "material.polydispersity",
-          shown(key("material.polydispersity"), flat, c) + " has no effect with " +
-              shown(key("material.radius_distribution"), flat, c) +
-              ": choose \"uniform\" or \"log_normal\", or set it to 0");
-  // A wet run must state its liquid: the paper varies V_b and theta (section 3.3).
-  if (c.material.capillary.law != CapillaryLaw::none) {
-    for (const char* path : {"material.capillary.bridge_volume_nl", "material.capillary.contact_angle_deg"}) {
-      require(flat.count(path) > 0, "material.capillary.law",
-              "required key " + std::string(path) + " is missing: it must be given when " +
-                  shown(key("material.capillary.law"), flat, c) + "; allowed " +
-                  withUnit(key(path), key(path).allowed()));
-    }
-  }
-}
-
 RunConfig build(const FlatConfig& flat, const std::string& file) {
   RunConfig config;
   for (const KeySpec& key : configKeys()) {
@@ -317,7 +259,14 @@ RunConfig build(const FlatConfig& flat, const std::string& file) {
                         key.typeName() + ", " + key.allowed());
     }
   }
-  checkConsistency(config, flat, file);
+  config::KeyOrigins origins;
+  for (const auto& [path, entry] : flat) origins[path] = entry.origin;
+  const std::vector<config::RuleViolation> violations = config::ruleViolations(config, origins, file);
+  if (!violations.empty()) {
+    std::string message;
+    for (const config::RuleViolation& v : violations) message += (message.empty() ? "" : "\n") + v.message;
+    throw ConfigError(message);
+  }
   config.sourceFile = file;
   return config;
 }
@@ -330,20 +279,15 @@ RunConfig configFromText(const std::string& text, const std::string& label) {
   return config;
 }
 
-RunConfig normaliseConfig(const RunConfig& config) {
-  const std::string text = resolvedConfigText(config);
-  RunConfig resolved = configFromText(text, config.sourceFile.empty() ? "config" : config.sourceFile);
-  resolved.sourceFile = config.sourceFile;
-  return resolved;
-}
-
 RunConfig loadConfig(const std::string& path) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) {
     throw ConfigError(path + ": no such configuration file");
   }
   const std::string text = readFile(path);
-  return normaliseConfig(build(readFlat(text, path, {}), path));
+  // Converted once: the resolved text is written from the values, never read back
+  // (it reads back to them bit for bit: tests/dem/test_config.cpp).
+  return withResolvedText(build(readFlat(text, path, {}), path));
 }
 
 }  // namespace wetgran::dem

@@ -1,8 +1,9 @@
 #pragma once
 // Reads a run configuration from TOML (toml++) into RunConfig, validating every key
-// against dem/config/configKeys: a syntax error, a wrong type, a missing required key,
-// a value out of range, an inconsistent pair of values, an unknown key or table, or an
-// unreadable base file throws ConfigError with a message of the form
+// against dem/config/configKeys and every consistency rule of dem/config/configRules:
+// a syntax error, a wrong type, a missing required key, a value out of range, an
+// inconsistent pair of values, an unknown key or table, or an unreadable base file
+// throws ConfigError (one line per violated rule) with a message of the form
 //   quick.toml:12: material.contact.friction_coefficient = -0.1 is out of range [0, 10]
 // (file, line, key, allowed range; unknown keys come with the closest known key).
 //
@@ -21,19 +22,15 @@ class ConfigError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Reads `path` (and its bases), validates, and returns the configuration in its
-// resolved form: sourceFile = path, sourceText = resolvedConfigText() of it, and every
-// value exactly as that text reads back, so a run restarted from the text (resume)
-// uses bit-identical parameters.
+// Reads `path` (and its bases), checks every key and every rule of
+// dem/config/configRules, and returns the configuration: parsed once, checked once,
+// converted once (units to SI, degrees to radians). sourceFile = path, sourceText =
+// resolvedConfigText() of it (every key, no base), which reads back bit-identically.
 RunConfig loadConfig(const std::string& path);
 
-// Parses and validates `text` as if it were a file called `label` (bases are resolved
+// Parses and checks `text` as if it were a file called `label` (bases are resolved
 // relative to label's folder); sourceText = text, unchanged. `resume` uses it on the
 // resolved text stored in a checkpoint.
 RunConfig configFromText(const std::string& text, const std::string& label);
-
-// The same configuration after a change made in code (e.g. --threads): re-written as
-// resolved text and read back, so that sourceText describes it exactly.
-RunConfig normaliseConfig(const RunConfig& config);
 
 }  // namespace wetgran::dem

@@ -42,6 +42,11 @@ std::string resolvedConfigText(const RunConfig& config) {
   return out.str();
 }
 
+RunConfig withResolvedText(RunConfig config) {
+  config.sourceText = resolvedConfigText(config);
+  return config;
+}
+
 std::string configReferenceTable() {
   using namespace config;
   std::ostringstream out;

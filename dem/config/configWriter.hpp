@@ -11,6 +11,11 @@ namespace wetgran::dem {
 
 std::string resolvedConfigText(const RunConfig& config);
 
+// `config` with sourceText = resolvedConfigText(config): after a change made in code
+// (e.g. --threads), so that the text stored in the outputs describes the run. The
+// values are not re-read: the text reads back to them bit for bit.
+RunConfig withResolvedText(RunConfig config);
+
 // docs/configuration.md's reference table (Markdown), printed by `wetgran-dem keys`.
 std::string configReferenceTable();
 

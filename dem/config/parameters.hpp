@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <string>
 
+#include "dem/config/angle.hpp"
+
 namespace wetgran::dem {
 
 // Contact law parameters (Eq. 8-10).
@@ -53,7 +55,7 @@ struct CellGeometry {
   double splitRadius = 85.0e-3;   // r_s [m], bottom split: r < r_s static, r > r_s rotating
   double outerRadius = 110.0e-3;  // r_o [m], rotating outer cylinder
   double fillHeight = 40.0e-3;    // [m]
-  double sectorAngleDeg = 360.0;  // 360 = full ring; less = periodic sector
+  Angle sectorAngle = Angle::fromDegrees(360.0);  // 360 deg = full ring; less = periodic sector
   double rotationFrequency = 0.01;  // f [Hz] of the outer cylinder and bottom ring
 };
 

@@ -43,4 +43,11 @@ double smallestRadius(const MaterialParameters& mat) {
   return 0.5 * r0;
 }
 
+double largestRadius(const MaterialParameters& mat) {
+  const double r0 = 0.5 * mat.diameter, p = mat.polydispersity;
+  if (mat.distribution == RadiusDistribution::monodisperse || p == 0.0) return r0;
+  if (mat.distribution == RadiusDistribution::uniform) return std::min(2.0 * r0, r0 * (1.0 + p));
+  return 2.0 * r0;
+}
+
 }  // namespace wetgran::dem

@@ -19,4 +19,8 @@ double meanCubedRadius(const MaterialParameters& material);
 // Smallest radius the distribution can give (for the time step before drawing).
 double smallestRadius(const MaterialParameters& material);
 
+// Largest radius the distribution can give (for the configuration's checks of the
+// cell's gap and sector before drawing, dem/config/configRules).
+double largestRadius(const MaterialParameters& material);
+
 }  // namespace wetgran::dem

@@ -11,9 +11,7 @@
 
 namespace wetgran::dem {
 
-double sectorAngle(const CellGeometry& cell) {
-  return cell.sectorAngleDeg >= 360.0 ? 2.0 * M_PI : cell.sectorAngleDeg * M_PI / 180.0;
-}
+double sectorAngle(const CellGeometry& cell) { return cell.sectorAngle.radians(); }
 
 void appendParticle(Particles& out, std::uint64_t id, Mobility mobility, double radius,
                     double density, const Vec3& position) {
@@ -87,8 +85,7 @@ double addFillParticles(const CellGeometry& cell, const MaterialParameters& mat,
   const double gapWall = 0.5 * mat.diameter + rMax + 0.05 * rMax;
   const double rhoLo = cell.innerRadius + gapWall, rhoHi = cell.outerRadius - gapWall;
   const double zLo = 0.5 * mat.diameter + rMax + 0.05 * rMax;
-  if (!(rhoHi > rhoLo))
-    throw std::invalid_argument("cell: the gap between r_i and r_o is too narrow for the particles");
+  // rhoHi > rhoLo: a rule of the configuration (dem/config/configRules.cpp).
   double zTop = zLo;
   const double jitter = 0.04 * rMax;
   if (protocol.fill == FillMethod::lattice) {

@@ -24,11 +24,11 @@ void checkCell(const RunConfig& c) {
       << g.splitRadius << ", " << g.outerRadius << " m)";
   else if (!(g.fillHeight > 2.0 * c.material.diameter))
     m << "cell: fill_height " << g.fillHeight << " m must exceed two particle diameters";
-  else if (!(g.sectorAngleDeg > 0.0 && g.sectorAngleDeg <= 360.0))
-    m << "cell: sector_angle " << g.sectorAngleDeg << " deg must be in (0, 360]";
-  else if (g.sectorAngleDeg < 360.0 && g.sectorAngleDeg > 180.0)
+  else if (!(g.sectorAngle.degrees() > 0.0 && g.sectorAngle.degrees() <= 360.0))
+    m << "cell: sector_angle " << g.sectorAngle.degrees() << " deg must be in (0, 360]";
+  else if (g.sectorAngle.degrees() < 360.0 && g.sectorAngle.degrees() > 180.0)
     m << "cell: a periodic sector must be at most 180 deg (or 360 for the full ring), got "
-      << g.sectorAngleDeg;
+      << g.sectorAngle.degrees();
   if (!m.str().empty()) throw std::invalid_argument(m.str());
 }
 
@@ -41,7 +41,7 @@ DemSettings settingsFor(const RunConfig& c) {
   s.skin = c.protocol.neighbourSkin;
   s.resortInterval = c.protocol.resortInterval;
   s.threads = c.threads;
-  if (c.cell.sectorAngleDeg < 360.0) {
+  if (c.cell.sectorAngle.degrees() < 360.0) {
     s.periodic.kind = PeriodicKind::rotationalZ;
     s.periodic.angle = sectorAngle(c.cell);
   }

@@ -18,7 +18,7 @@ inline RunConfig smallConfig() {
   c.cell.splitRadius = 0.040;
   c.cell.outerRadius = 0.060;
   c.cell.fillHeight = 0.016;
-  c.cell.sectorAngleDeg = 90.0;
+  c.cell.sectorAngle = Angle::fromDegrees(90.0);
   c.averaging.start = 0.0;
   c.averaging.end = 1.0;
   c.averaging.interval = 0.1;
@@ -71,7 +71,7 @@ Snapshot randomRotatingParticles(const RunConfig& config, std::size_t n, double 
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u01(0.0, 1.0);
   const double ri = config.cell.innerRadius, ro = config.cell.outerRadius;
-  const double sector = config.cell.sectorAngleDeg * pi / 180.0;
+  const double sector = config.cell.sectorAngle.radians();
   Snapshot s;
   for (std::size_t k = 0; k < n; ++k) {
     const double r = std::sqrt(ri * ri + u01(rng) * (ro * ro - ri * ri));  // uniform in area

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
+#include <vector>
 
 #include "dem/config/configKeys.hpp"
 #include "dem/config/configReader.hpp"
@@ -85,7 +86,7 @@ sector_angle_deg = 30
 [protocol]
 seed = 9000000000000000000
 )", "odd.toml");
-  c = normaliseConfig(c);
+  c = withResolvedText(c);
   const RunConfig again = configFromText(c.sourceText, "again.toml");
   for (const config::KeySpec& key : config::configKeys()) {
     EXPECT_EQ(key.get(again), key.get(c)) << key.path;
@@ -97,6 +98,34 @@ seed = 9000000000000000000
   RunConfig relabelled = again;
   relabelled.sourceFile = c.sourceFile;  // the header names the file it came from
   EXPECT_EQ(resolvedConfigText(relabelled), c.sourceText);
+}
+
+TEST(ConfigReader, ConvertedValuesReadBackFromTheResolvedText) {
+  // Parsed once: a run uses the values as first converted, and resume reads the
+  // resolved text; the two agree bit for bit for values in mm and nl (decimal ones
+  // as users write them and arbitrary doubles).
+  std::vector<double> values;
+  for (int m = 1; m <= 20000; ++m) values.push_back(m * 0.0137);
+  for (int m = 1; m <= 2000; ++m) values.push_back(1.0 / m + m * 1e-7);
+  for (double x : values) {
+    RunConfig c;
+    c.averaging.kernelWidth = x * 1e-3;
+    c.material.capillary.bridgeVolume = x * 1e-12;
+    const std::string text = "name = \"x\"\n[material.capillary]\nbridge_volume_nl = " +
+                             config::formatValue(config::KeySpec{}, c.material.capillary.bridgeVolume / 1e-12) +
+                             "\n[averaging]\nkernel_width_mm = " +
+                             config::formatValue(config::KeySpec{}, c.averaging.kernelWidth / 1e-3) + "\n";
+    const RunConfig again = configFromText(text, "readback.toml");
+    ASSERT_EQ(again.averaging.kernelWidth, c.averaging.kernelWidth) << x;
+    ASSERT_EQ(again.material.capillary.bridgeVolume, c.material.capillary.bridgeVolume) << x;
+  }
+}
+
+TEST(ConfigReader, SectorAngleIsConvertedOnceToRadians) {
+  const RunConfig c = configFromText("name = \"s\"\n[cell]\nsector_angle_deg = 30\n", "s.toml");
+  EXPECT_EQ(c.cell.sectorAngle.degrees(), 30.0);
+  EXPECT_EQ(c.cell.sectorAngle.radians(), 30.0 * M_PI / 180.0);
+  EXPECT_EQ(RunConfig{}.cell.sectorAngle.radians(), 2.0 * M_PI);  // the full ring
 }
 
 TEST(ConfigReader, WrongTypeNamesFileLineKeyAndRange) {
@@ -141,6 +170,50 @@ TEST(ConfigReader, InconsistentValuesNameBothKeys) {
                  {"bad.toml:3:", "material.polydispersity", "monodisperse"});
 }
 
+TEST(ConfigRules, TheCellTheEngineWouldRefuseIsRefusedOnReading) {
+  // The rules that the experiment and the engine apply, now applied by `check` too.
+  expectRejected("name = \"x\"\n[cell]\nsector_angle_deg = 200\n",
+                 {"bad.toml:3:", "cell.sector_angle_deg = 200 (bad.toml:3)", "at most 180", "360"});
+  expectRejected("name = \"x\"\n[cell]\nsector_angle_deg = 1\n",
+                 {"bad.toml:3:", "cell.sector_angle_deg = 1", "too narrow", "cell.inner_radius_mm = 14.7 (default)",
+                  "protocol.neighbour_skin_mm = 0.2 (default)"});
+  expectRejected("name = \"x\"\n[cell]\nfill_height_mm = 3\n",
+                 {"bad.toml:3:", "cell.fill_height_mm = 3", "two particle diameters", "material.diameter_mm = 2"});
+  expectRejected("name = \"x\"\n[cell]\ninner_radius_mm = 14\nsplit_radius_mm = 15\nouter_radius_mm = 18\n",
+                 {"bad.toml:5:", "gap between", "too narrow for the particles", "must exceed 4.1 mm"});
+  expectRejected("name = \"x\"\n[averaging]\nradial_cell_size_mm = 100\n",
+                 {"bad.toml:3:", "averaging.radial_cell_size_mm = 100", "at most the gap r_o - r_i = 95.3 mm"});
+  expectRejected("name = \"x\"\n[averaging]\nvertical_cell_size_mm = 60\n",
+                 {"bad.toml:3:", "averaging.vertical_cell_size_mm = 60", "grid height 50 mm",
+                  "cell.fill_height_mm = 40 (default)"});
+}
+
+TEST(ConfigRules, TimeStepAndIntervalsAgainstTheContactDuration) {
+  // t_c = 6.14e-4 s for the paper's particles (Eq. 8): t_c/10 = 6.14e-5 s.
+  expectRejected("name = \"x\"\n[protocol]\ntime_step_s = 1e-4\n",
+                 {"bad.toml:3:", "protocol.time_step_s = 0.0001 (bad.toml:3)", "t_c/10 = 6.1",
+                  "material.contact.normal_stiffness = 110 (default)"});
+  expectRejected("name = \"x\"\n[material.contact]\nnormal_damping = 1\n",
+                 {"bad.toml:3:", "material.contact.normal_damping = 1", "overdamped"});
+  expectRejected("name = \"x\"\n[output]\nvtk_interval_s = 1e-6\n",
+                 {"bad.toml:3:", "output.vtk_interval_s = 1e-06", "at least one time step, 1.2"});
+  EXPECT_NO_THROW(configFromText("name = \"x\"\n[protocol]\ntime_step_s = 6e-5\n", "ok.toml"));
+}
+
+TEST(ConfigRules, EveryViolationIsReportedAtOnce) {
+  try {
+    configFromText("name = \"x\"\n[cell]\nsector_angle_deg = 200\nfill_height_mm = 3\n"
+                   "[averaging]\nstart_s = 5\nend_s = 4\n", "many.toml");
+    FAIL() << "accepted";
+  } catch (const ConfigError& error) {
+    const std::string m = error.what();
+    // The first line is the message a single violation gives; one line per rule.
+    EXPECT_EQ(m.find("many.toml:7: averaging.start_s = 5"), 0u) << m;
+    EXPECT_NE(m.find("\nmany.toml:4: cell.fill_height_mm = 3"), std::string::npos) << m;
+    EXPECT_NE(m.find("\nmany.toml:3: cell.sector_angle_deg = 200"), std::string::npos) << m;
+  }
+}
+
 TEST(ConfigReader, UnknownKeySuggestsTheClosest) {
   expectRejected("name = \"x\"\n[material.contact]\nfriction_coeficient = 0.1\n",
                  {"bad.toml:3:", "unknown key 'material.contact.friction_coeficient'",
@@ -165,11 +238,11 @@ TEST(ConfigReader, BaseFileIsInheritedAndOverridden) {
             "bridge_volume_nl = 4.2\ncontact_angle_deg = 0\n[material.contact]\nfriction_coefficient = 0.2\n");
   const RunConfig c = loadConfig((folder / "variants" / "wet.toml").string());
   EXPECT_EQ(c.name, "wet");
-  EXPECT_EQ(c.cell.sectorAngleDeg, 30.0);                      // from the base
+  EXPECT_EQ(c.cell.sectorAngle.degrees(), 30.0);                      // from the base
   EXPECT_EQ(c.material.contact.frictionCoefficient, 0.2);       // overridden
   EXPECT_EQ(c.material.capillary.law, CapillaryLaw::willettSimple);
   EXPECT_EQ(c.sourceText.find("\nbase ="), std::string::npos);     // resolved: self-contained
-  EXPECT_EQ(configFromText(c.sourceText, "copy.toml").cell.sectorAngleDeg, 30.0);
+  EXPECT_EQ(configFromText(c.sourceText, "copy.toml").cell.sectorAngle.degrees(), 30.0);
   fs::remove_all(folder);
 }
 

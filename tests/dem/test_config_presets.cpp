@@ -44,7 +44,7 @@ TEST(Presets, WetVariantsDifferFromTheirBaseOnlyInTheLiquid) {
     EXPECT_EQ(wet.material.capillary.law, CapillaryLaw::willettSimple) << file;
     EXPECT_NEAR(wet.material.capillary.bridgeVolume, m[2] == "4" ? 4.2e-12 : 42e-12, 1e-24) << file;
     EXPECT_EQ(wet.material.capillary.contactAngleDeg, std::stod(m[3].str())) << file;
-    EXPECT_EQ(wet.cell.sectorAngleDeg, dry.cell.sectorAngleDeg) << file;
+    EXPECT_EQ(wet.cell.sectorAngle.degrees(), dry.cell.sectorAngle.degrees()) << file;
     EXPECT_EQ(wet.protocol.shearDuration, dry.protocol.shearDuration) << file;
     EXPECT_EQ(wet.material.contact.frictionCoefficient, dry.material.contact.frictionCoefficient);
   }
@@ -56,10 +56,10 @@ TEST(Presets, PaperPresetIsThePapersCell) {
   EXPECT_DOUBLE_EQ(paper.cell.innerRadius, 14.7e-3);
   EXPECT_DOUBLE_EQ(paper.cell.splitRadius, 85e-3);
   EXPECT_DOUBLE_EQ(paper.cell.outerRadius, 110e-3);
-  EXPECT_EQ(paper.cell.sectorAngleDeg, 360.0);
+  EXPECT_EQ(paper.cell.sectorAngle.degrees(), 360.0);
   EXPECT_EQ(paper.protocol.shearDuration, 20.0);
   EXPECT_EQ(paper.averaging.start, 15.0);
-  EXPECT_EQ(loadConfig((presets() / "quarter.toml").string()).cell.sectorAngleDeg, 90.0);
+  EXPECT_EQ(loadConfig((presets() / "quarter.toml").string()).cell.sectorAngle.degrees(), 90.0);
 }
 
 TEST(Presets, CapillaryValidationIsThePapersFigure7) {

@@ -20,7 +20,7 @@ RunConfig smallCell() {
   c.cell.splitRadius = 20e-3;
   c.cell.outerRadius = 30e-3;
   c.cell.fillHeight = 4.5e-3;
-  c.cell.sectorAngleDeg = 45.0;
+  c.cell.sectorAngle = Angle::fromDegrees(45.0);
   c.cell.rotationFrequency = 0.5;
   c.material.capillary.law = CapillaryLaw::willettSimple;
   c.material.capillary.bridgeVolume = 4.2e-12;

@@ -12,7 +12,7 @@ using namespace wetgran::dem;
 
 TEST(Cell, RoughWallsSplitAtSplitRadius) {
   CellGeometry cell;  // paper geometry, quarter ring
-  cell.sectorAngleDeg = 90.0;
+  cell.sectorAngle = Angle::fromDegrees(90.0);
   MaterialParameters mat;
   Particles p;
   std::uint64_t id = 0;
@@ -61,7 +61,7 @@ TEST(Cell, FillCountAndDeterministicFill) {
   cell.splitRadius = 20e-3;
   cell.outerRadius = 30e-3;
   cell.fillHeight = 6e-3;
-  cell.sectorAngleDeg = 45.0;
+  cell.sectorAngle = Angle::fromDegrees(45.0);
   MaterialParameters mat;
   ProtocolParameters prot;
   const std::size_t n = fillParticleCount(cell, mat, 0.62);

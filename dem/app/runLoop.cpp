@@ -1,0 +1,195 @@
+#include "dem/app/runLoop.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+#include "dem/app/snapshotList.hpp"
+#include "dem/app/stopSignal.hpp"
+#include "dem/coarse_graining/fieldsFile.hpp"
+#include "dem/io/checkpointFile.hpp"
+#include "dem/io/snapshotFile.hpp"
+
+namespace wetgran::dem::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Chunks of at most this many steps between checks of the stop flag and the clock.
+constexpr std::int64_t maxChunk = 1000;
+
+const char* phaseName(Phase p) {
+  switch (p) {
+    case Phase::fill: return "fill";
+    case Phase::settle: return "settle";
+    case Phase::shear: return "shear";
+    case Phase::done: return "done";
+  }
+  return "?";
+}
+
+std::int64_t nextMultiple(std::int64_t step, std::int64_t every) { return (step / every + 1) * every; }
+
+std::string number(double x) {
+  std::ostringstream s;
+  s.precision(6);
+  s << x;
+  return s.str();
+}
+
+}  // namespace
+
+RunLoop::RunLoop(const RunConfig& config, const RunFolder& folder, const DriverOptions& options,
+                 std::unique_ptr<Simulation> sim)
+    : config_(config),
+      folder_(folder),
+      options_(options),
+      out_(options.out ? *options.out : std::cout),
+      log_(folder.log(), std::ios::app),
+      sim_(std::move(sim)),
+      schedule_(config, sim_->timeStep()),
+      series_(folder.root.string()),
+      progress_(config, sim_->timeStep(), sim_->step()),
+      nextProgress_(nextMultiple(sim_->step(), config.output.progressInterval)),
+      lastCheckpoint_(Clock::now()) {
+  if (config.averaging.online) average_.emplace(config);
+}
+
+void RunLoop::continueFromCheckpoint() {
+  const std::int64_t step = sim_->step();
+  series_.continueAfter(step);
+  if (sim_->phase() == Phase::shear) {
+    shearStart_ = sim_->time() - sim_->phaseTime();
+    lastShearEvent_ = schedule_.stepOf(sim_->phaseTime());
+  }
+  if (!average_) return;
+  // Rebuild the on-line average from the snapshots written before the checkpoint;
+  // later files are left-overs of the interrupted session and will be rewritten.
+  for (const SnapshotFile& file : listSnapshots(folder_.snapshots())) {
+    if (file.step <= step) average_->add(readSnapshot(file.path.string()));
+  }
+  say("on-line average: " + std::to_string(average_->sampleCount()) + " samples re-read from " +
+      folder_.snapshots().string());
+}
+
+RunOutcome RunLoop::run() {
+  say("run '" + config_.name + "': " + std::to_string(sim_->particleCount()) + " particles (" +
+      std::to_string(sim_->freeParticleCount()) + " free), time step " + number(sim_->timeStep()) +
+      " s, " + std::to_string(config_.threads) + " thread(s); output in " + folder_.root.string());
+  while (sim_->phase() != Phase::done) {
+    if (stopDue()) return stop();
+    const Phase before = sim_->phase();
+    sessionSteps_ += sim_->advance(chunk());
+    afterChunk(before);
+  }
+  finish();
+  return RunOutcome::finished;
+}
+
+void RunLoop::say(const std::string& line) {
+  out_ << line << std::endl;
+  log_ << line << std::endl;
+}
+
+bool RunLoop::stopDue() const {
+  return stopRequested() || (options_.stopAfterSteps >= 0 && sessionSteps_ >= options_.stopAfterSteps);
+}
+
+RunOutcome RunLoop::stop() {
+  checkpoint();
+  say("stopped at step " + std::to_string(sim_->step()) + " (t = " + number(sim_->time()) +
+      " s); checkpoint written to " + folder_.checkpoint().string() +
+      ".\nContinue with: wetgran-dem resume " + folder_.root.string());
+  return RunOutcome::stopped;
+}
+
+// Steps to the next progress line, output event or requested stop, whichever is first.
+std::int64_t RunLoop::chunk() const {
+  std::int64_t n = std::min(maxChunk, nextProgress_ - sim_->step());
+  if (sim_->phase() == Phase::shear) {
+    const std::int64_t k = schedule_.stepOf(sim_->phaseTime());
+    n = std::min(n, schedule_.nextAfter(k) - k);
+  }
+  if (options_.stopAfterSteps >= 0) n = std::min(n, options_.stopAfterSteps - sessionSteps_);
+  return std::max<std::int64_t>(1, n);
+}
+
+void RunLoop::afterChunk(Phase before) {
+  if (sim_->phase() != before) onPhaseChange(before);
+  if (sim_->phase() == Phase::shear) emitShearEvents(schedule_.stepOf(sim_->phaseTime()));
+  if (sim_->step() >= nextProgress_) {
+    say(progress_.line(*sim_));
+    nextProgress_ = nextMultiple(sim_->step(), config_.output.progressInterval);
+  }
+  const double sinceCheckpoint = std::chrono::duration<double>(Clock::now() - lastCheckpoint_).count();
+  if (sinceCheckpoint >= config_.output.checkpointInterval) checkpoint();
+}
+
+void RunLoop::onPhaseChange(Phase before) {
+  const Phase now = sim_->phase();
+  say(std::string(phaseName(before)) + " ended at step " + std::to_string(sim_->step()) +
+      ", t = " + number(sim_->time()) + " s, kinetic energy " + number(sim_->kineticEnergy()) +
+      " J; " + phaseName(now) + " begins");
+  if (before != Phase::shear && now != Phase::shear) {
+    series_.write(sim_->snapshot(), sim_->step());  // the packing at the end of fill/settle
+  }
+  if (now == Phase::shear) {
+    shearStart_ = sim_->time();
+    emitShearEvents(0);
+  }
+  if (before == Phase::shear && now == Phase::done) {
+    emitShearEvents(schedule_.stepOf(sim_->time() - shearStart_));
+  }
+}
+
+// Writes what the schedule asks for at shear step k (once per step).
+void RunLoop::emitShearEvents(std::int64_t k) {
+  if (k <= lastShearEvent_) return;
+  lastShearEvent_ = k;
+  const OutputSchedule::Events due = schedule_.at(k);
+  if (!due.any()) return;
+  Snapshot snap = sim_->snapshot();
+  if (due.snapshot) {
+    fs::create_directories(folder_.snapshots());
+    writeSnapshot(folder_.snapshot(sim_->step()).string(), snap, config_);
+    if (average_) average_->add(snap);
+  }
+  if (due.vtk) {
+    // The last state of the shear reports Omega = 0 (walls stopped); ParaView's
+    // omega_over_Omega should still compare with the Omega that made it.
+    if (sim_->phase() == Phase::done) snap.angularVelocity = 2.0 * M_PI * config_.cell.rotationFrequency;
+    series_.write(snap, sim_->step());
+  }
+}
+
+void RunLoop::checkpoint() {
+  io::writeCheckpoint(folder_.checkpoint().string(), sim_->captureState(), config_);
+  lastCheckpoint_ = Clock::now();
+  log_ << "checkpoint at step " << sim_->step() << std::endl;
+}
+
+void RunLoop::finish() {
+  checkpoint();
+  const double seconds = progress_.sessionSeconds();
+  say("done: step " + std::to_string(sim_->step()) + ", t = " + number(sim_->time()) + " s; " +
+      std::to_string(sessionSteps_) + " steps in " + formatDuration(seconds) + " (" +
+      number(progress_.sessionRate(sim_->step())) + " steps/s)");
+  say("ParaView: open " + (folder_.root / "particles.pvd").string() +
+      " and colour by omega_over_Omega (0 = at rest, 1 = turning with the outer wall)");
+  if (average_) writeAverage();
+}
+
+void RunLoop::writeAverage() {
+  if (average_->sampleCount() == 0) {
+    say("on-line averaging took no samples (check [averaging] start_s, end_s, interval_s)");
+    return;
+  }
+  cg::writeFields(folder_.fields().string(), average_->evaluate(), config_);
+  say("fields: " + folder_.fields().string() + " (" + std::to_string(average_->sampleCount()) +
+      " samples), " + cg::xdmfPathFor(folder_.fields().string()) + ", " +
+      cg::csvPathFor(folder_.fields().string()));
+}
+
+}  // namespace wetgran::dem::app

@@ -1,0 +1,68 @@
+#pragma once
+// The loop of one session of a run (dem/app/runDriver): advances the experiment
+// (Simulation) in chunks and, between chunks, writes what the output schedule asks for
+// (ParaView files, raw snapshots, the on-line average), prints the progress line,
+// checkpoints at the wall-clock interval, and stops cleanly on Ctrl-C, SIGTERM or
+// DriverOptions::stopAfterSteps (checkpoint first).
+#include <chrono>
+#include <cstdint>
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <ostream>
+#include <string>
+
+#include "dem/app/outputSchedule.hpp"
+#include "dem/app/progressMeter.hpp"
+#include "dem/app/runDriver.hpp"
+#include "dem/app/runFolder.hpp"
+#include "dem/coarse_graining/timeAverage.hpp"
+#include "dem/config/parameters.hpp"
+#include "dem/io/particleSeries.hpp"
+#include "dem/simulation/simulation.hpp"
+
+namespace wetgran::dem::app {
+
+class RunLoop {
+ public:
+  // `config` as checked and converted by the reader (dem/config), with its thread count.
+  RunLoop(const RunConfig& config, const RunFolder& folder, const DriverOptions& options,
+          std::unique_ptr<Simulation> sim);
+
+  // For resume: outputs up to the checkpoint's step exist already.
+  void continueFromCheckpoint();
+
+  RunOutcome run();
+
+ private:
+  using Clock = std::chrono::steady_clock;
+
+  void say(const std::string& line);
+  bool stopDue() const;
+  RunOutcome stop();
+  std::int64_t chunk() const;
+  void afterChunk(Phase before);
+  void onPhaseChange(Phase before);
+  void emitShearEvents(std::int64_t k);
+  void checkpoint();
+  void finish();
+  void writeAverage();
+
+  RunConfig config_;
+  RunFolder folder_;
+  DriverOptions options_;
+  std::ostream& out_;
+  std::ofstream log_;
+  std::unique_ptr<Simulation> sim_;
+  OutputSchedule schedule_;
+  io::ParticleSeries series_;
+  std::optional<cg::TimeAverage> average_;
+  ProgressMeter progress_;
+  std::int64_t nextProgress_;
+  std::int64_t sessionSteps_ = 0;
+  double shearStart_ = 0.0;
+  std::int64_t lastShearEvent_ = -1;
+  Clock::time_point lastCheckpoint_;
+};
+
+}  // namespace wetgran::dem::app
