@@ -30,6 +30,17 @@ TEST(Presets, EveryPresetIsValid) {
   EXPECT_GE(count, 21u);  // quick, quarter, paper and six wet variants of each
 }
 
+TEST(Presets, EveryValidationRunIsValid) {
+  // cases/dem/validation/: the runs of docs/validation.md.
+  std::size_t count = 0;
+  for (const auto& entry : fs::directory_iterator(presets() / "validation")) {
+    if (entry.path().extension() != ".toml") continue;
+    EXPECT_NO_THROW(loadConfig(entry.path().string())) << entry.path();
+    ++count;
+  }
+  EXPECT_EQ(count, 4u);
+}
+
 TEST(Presets, WetVariantsDifferFromTheirBaseOnlyInTheLiquid) {
   const std::regex name(R"((quick|quarter|paper)_wet_(4|42)nl_(0|10|20)deg\.toml)");
   std::size_t count = 0;

@@ -16,11 +16,13 @@ command -v interFoam > /dev/null && command -v decomposePar > /dev/null && comma
     || skip "OpenFOAM (interFoam, decomposePar, reconstructPar) not installed: apt-get install openfoam"
 command -v mpirun > /dev/null || skip "mpirun not installed"
 model=$(sed -n 's|^ *transportModel *\([A-Za-z]*\);.*|\1|p' "$src/constant/flowRules/$rule" | head -1)
-case "$model" in
-    Newtonian|powerLaw) ;;
-    *) [ -n "${WETGRAN_FOAM_LIB:-}" ] && [ -f "$WETGRAN_FOAM_LIB" ] \
-           || skip "flow rule $rule (transportModel $model) needs libwetgranViscosityModels.so (build with -DWETGRAN_OPENFOAM=ON)" ;;
-esac
+# OpenFOAM's environment and the library, as the cases find them (cases/foamEnvironment.sh);
+# the copies of the case below find that file through WETGRAN_SOURCE_DIR.
+export WETGRAN_SOURCE_DIR=${WETGRAN_SOURCE_DIR:-$(cd "$(dirname "$0")/../.." && pwd)}
+. "$WETGRAN_SOURCE_DIR/cases/foamEnvironment.sh"
+# only the library this build made (ctest passes WETGRAN_FOAM_LIB), never another checkout's
+foamOwnViscosityModel "$model" || { [ -n "${WETGRAN_FOAM_LIB:-}" ] && wetgranFoamLibrary 2> /dev/null; } \
+    || skip "flow rule $rule (transportModel $model) needs libwetgranViscosityModels.so (build with -DWETGRAN_OPENFOAM=ON)"
 
 rm -rf "$work" && mkdir -p "$work" || fail "cannot make $work"
 for mode in serial parallel; do

@@ -20,11 +20,13 @@ command -v interFoam > /dev/null && command -v blockMesh > /dev/null \
     || skip "OpenFOAM (interFoam, blockMesh) not installed: apt-get install openfoam"
 [ -f "$src/constant/flowRules/$rule" ] || fail "no flow rule $src/constant/flowRules/$rule"
 model=$(sed -n 's|^ *transportModel *\([A-Za-z]*\);.*|\1|p' "$src/constant/flowRules/$rule" | head -1)
-case "$model" in
-    Newtonian|powerLaw) ;;
-    *) [ -n "${WETGRAN_FOAM_LIB:-}" ] && [ -f "$WETGRAN_FOAM_LIB" ] \
-           || skip "flow rule $rule (transportModel $model) needs libwetgranViscosityModels.so (build with -DWETGRAN_OPENFOAM=ON)" ;;
-esac
+# OpenFOAM's environment and the library, as the cases find them (cases/foamEnvironment.sh);
+# the copies of the case below find that file through WETGRAN_SOURCE_DIR.
+export WETGRAN_SOURCE_DIR=${WETGRAN_SOURCE_DIR:-$(cd "$(dirname "$0")/../.." && pwd)}
+. "$WETGRAN_SOURCE_DIR/cases/foamEnvironment.sh"
+# only the library this build made (ctest passes WETGRAN_FOAM_LIB), never another checkout's
+foamOwnViscosityModel "$model" || { [ -n "${WETGRAN_FOAM_LIB:-}" ] && wetgranFoamLibrary 2> /dev/null; } \
+    || skip "flow rule $rule (transportModel $model) needs libwetgranViscosityModels.so (build with -DWETGRAN_OPENFOAM=ON)"
 
 rm -rf "$work" && mkdir -p "$work" && cp -r "$src" "$work/case" || fail "cannot copy the case to $work"
 cd "$work/case" && ./Allclean

@@ -13,7 +13,12 @@ skip() { echo "SKIPPED: $*"; exit 77; }
 fail() { echo "FAILED: $*"; exit 1; }
 command -v simpleFoam > /dev/null && command -v blockMesh > /dev/null \
     || skip "OpenFOAM (simpleFoam, blockMesh) not installed: apt-get install openfoam"
-[ -f "${WETGRAN_LIBDIR:-}/libwetgranViscosityModels.so" ] \
+# OpenFOAM's environment and the library, as the cases find them (cases/foamEnvironment.sh);
+# the copies of the case below find that file through WETGRAN_SOURCE_DIR.
+export WETGRAN_SOURCE_DIR=${WETGRAN_SOURCE_DIR:-$(cd "$(dirname "$0")/../.." && pwd)}
+. "$WETGRAN_SOURCE_DIR/cases/foamEnvironment.sh"
+# only the library this build made (ctest passes WETGRAN_LIBDIR), never another checkout's
+[ -n "${WETGRAN_LIBDIR:-}" ] && wetgranFoamLibrary 2> /dev/null \
     || skip "libwetgranViscosityModels.so not built (configure with -DWETGRAN_OPENFOAM=ON)"
 [ -x "$fit" ] || skip "wetgran-fit not built"
 

@@ -31,7 +31,8 @@ set_tests_properties(${_foam_unit_tests} PROPERTIES ENVIRONMENT "${_foam_env}" L
 # cases/couetteViscometer with power-law fluids against the analytic torque of
 # annular Couette flow, and serial vs parallel torque (shell scripts, exit 77 = skipped).
 set(_couette_case ${CMAKE_SOURCE_DIR}/cases/couetteViscometer)
-set(_couette_env ${_foam_env} "WETGRAN_LIBDIR=${WETGRAN_FOAM_LIBDIR}")
+# The scripts source cases/foamEnvironment.sh of this checkout (WETGRAN_SOURCE_DIR).
+set(_couette_env ${_foam_env} "WETGRAN_LIBDIR=${WETGRAN_FOAM_LIBDIR}" "WETGRAN_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
 add_test(NAME couetteViscometer.powerLawAnalytic
          COMMAND ${CMAKE_CURRENT_LIST_DIR}/couettePowerLaw.sh ${_couette_case}
                  ${CMAKE_CURRENT_BINARY_DIR}/couette/powerLaw)

@@ -12,8 +12,9 @@
 set -e
 case=${1:-${0%/*}/..}
 cd "$case" || exit 1
-export WM_PROJECT_DIR=${WM_PROJECT_DIR:-/usr/share/openfoam}
-export FOAM_ETC=${FOAM_ETC:-$WM_PROJECT_DIR/etc}
+foamEnv=${WETGRAN_SOURCE_DIR:-../..}/cases/foamEnvironment.sh
+[ -f "$foamEnv" ] || { echo "plotPhaseFraction: $foamEnv not found: set WETGRAN_SOURCE_DIR to the wetgran checkout" >&2; exit 1; }
+. "$foamEnv"
 command -v gnuplot > /dev/null || { echo "plotPhaseFraction: gnuplot not found (apt-get install gnuplot-nox)" >&2; exit 1; }
 . system/geometrySummary
 out=postProcessing/fill

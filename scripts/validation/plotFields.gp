@@ -1,5 +1,5 @@
 # Validation plots of one coarse-grained run (docs/validation.md):
-#   gnuplot -e "run='RUN'; out='PREFIX'; mu=0.14; c=0" docs/validation/plotFields.gp
+#   gnuplot -e "run='RUN'; out='PREFIX'; mu=0.14; c=0" scripts/validation/plotFields.gp
 # run: folder with cells.csv, shearBands.csv, validation-sheared.dat (analyseFields.py);
 # mu, c: the fitted line |tau| = mu p + c to draw. Writes PREFIX-tau-p.png, PREFIX-band.png.
 if (!exists("mu")) mu = 0.14

@@ -1,5 +1,5 @@
 # Dry against wet (docs/validation.md, paper Fig. 10 and 13):
-#   gnuplot -e "dry='RUN1'; wet='RUN2'; out='PREFIX'; mud=0.146; muw=0.15; cw=5" docs/validation/plotCompare.gp
+#   gnuplot -e "dry='RUN1'; wet='RUN2'; out='PREFIX'; mud=0.146; muw=0.15; cw=5" scripts/validation/plotCompare.gp
 # Each run folder holds cells.csv, shearBands.csv and validation-sheared.dat (analyseFields.py).
 # Writes PREFIX-tau-p.png (|tau| against p with the two fitted lines) and PREFIX-band.png
 # (R_c(z) and R_c +- W of both).
