@@ -30,6 +30,17 @@ TEST(Presets, EveryPresetIsValid) {
   EXPECT_GE(count, 21u);  // quick, quarter, paper and six wet variants of each
 }
 
+TEST(Presets, EveryValidationRunIsValid) {
+  // cases/dem/validation/: the runs of docs/validation.md.
+  std::size_t count = 0;
+  for (const auto& entry : fs::directory_iterator(presets() / "validation")) {
+    if (entry.path().extension() != ".toml") continue;
+    EXPECT_NO_THROW(loadConfig(entry.path().string())) << entry.path();
+    ++count;
+  }
+  EXPECT_EQ(count, 4u);
+}
+
 TEST(Presets, WetVariantsDifferFromTheirBaseOnlyInTheLiquid) {
   const std::regex name(R"((quick|quarter|paper)_wet_(4|42)nl_(0|10|20)deg\.toml)");
   std::size_t count = 0;
@@ -44,7 +55,7 @@ TEST(Presets, WetVariantsDifferFromTheirBaseOnlyInTheLiquid) {
     EXPECT_EQ(wet.material.capillary.law, CapillaryLaw::willettSimple) << file;
     EXPECT_NEAR(wet.material.capillary.bridgeVolume, m[2] == "4" ? 4.2e-12 : 42e-12, 1e-24) << file;
     EXPECT_EQ(wet.material.capillary.contactAngle, std::stod(m[3].str()) * M_PI / 180.0) << file;
-    EXPECT_EQ(wet.cell.sectorAngleDeg, dry.cell.sectorAngleDeg) << file;
+    EXPECT_EQ(wet.cell.sectorAngle.degrees(), dry.cell.sectorAngle.degrees()) << file;
     EXPECT_EQ(wet.protocol.shearDuration, dry.protocol.shearDuration) << file;
     EXPECT_EQ(wet.material.contact.tangential.friction, dry.material.contact.tangential.friction);
   }
@@ -56,10 +67,10 @@ TEST(Presets, PaperPresetIsThePapersCell) {
   EXPECT_DOUBLE_EQ(paper.cell.innerRadius, 14.7e-3);
   EXPECT_DOUBLE_EQ(paper.cell.splitRadius, 85e-3);
   EXPECT_DOUBLE_EQ(paper.cell.outerRadius, 110e-3);
-  EXPECT_EQ(paper.cell.sectorAngleDeg, 360.0);
+  EXPECT_EQ(paper.cell.sectorAngle.degrees(), 360.0);
   EXPECT_EQ(paper.protocol.shearDuration, 20.0);
   EXPECT_EQ(paper.averaging.start, 15.0);
-  EXPECT_EQ(loadConfig((presets() / "quarter.toml").string()).cell.sectorAngleDeg, 90.0);
+  EXPECT_EQ(loadConfig((presets() / "quarter.toml").string()).cell.sectorAngle.degrees(), 90.0);
 }
 
 TEST(Presets, CapillaryValidationIsThePapersFigure7) {
