@@ -22,85 +22,96 @@
 
 using namespace wetgran::dem;
 
+namespace {
+
+struct Arguments {
+  std::string config, out, runFolder, cgConfig, cgOut;
+  int threads = -1;
+  bool overwrite = false, print = false;
+  long long stopAfter = -1;
+};
+
+struct Commands {
+  CLI::App *run, *resume, *check, *capillary, *coarse, *keys;
+};
+
+Commands addCommands(CLI::App& cli, Arguments& a) {
+  Commands c{};
+  c.run = cli.add_subcommand("run", "simulate fill, settle and shear of CONFIG into --out DIR");
+  c.run->add_option("CONFIG", a.config, "TOML configuration, e.g. cases/dem/quick.toml")->required()->check(CLI::ExistingFile);
+  c.run->add_option("--out", a.out, "run folder (created if needed)")->required();
+  c.run->add_option("--threads", a.threads, "OpenMP threads (overrides the file's threads; 0 = all cores)")
+      ->check(CLI::Range(0, 1024));
+  c.run->add_flag("--overwrite", a.overwrite, "start afresh in a folder that already holds a run");
+  c.run->add_option("--stop-after-steps", a.stopAfter,
+                    "stop (with a checkpoint) after this many steps, as Ctrl-C would")
+      ->check(CLI::NonNegativeNumber);
+
+  c.resume = cli.add_subcommand("resume", "continue the run in DIR from its checkpoint");
+  c.resume->add_option("DIR", a.runFolder, "run folder")->required()->check(CLI::ExistingDirectory);
+  c.resume->add_option("--stop-after-steps", a.stopAfter, "stop again after this many steps")
+      ->check(CLI::NonNegativeNumber);
+
+  c.check = cli.add_subcommand("check", "validate CONFIG without running it");
+  c.check->add_option("CONFIG", a.config, "TOML configuration")->required();
+  c.check->add_flag("--print", a.print, "print the resolved configuration (every key)");
+
+  c.capillary = cli.add_subcommand(
+      "capillary-validation", "two spheres pulled apart through a liquid bridge (paper Fig. 7), as CSV");
+  c.capillary->add_option("CONFIG", a.config, "e.g. cases/dem/capillary_validation.toml (default: the paper's set-up)");
+  c.capillary->add_option("--out", a.out, "folder for capillary_force.csv and rupture.csv")->required();
+
+  c.coarse = cli.add_subcommand("coarse-grain", "time-average RUN/snapshots into RUN/fields.h5");
+  c.coarse->add_option("RUN", a.runFolder, "run folder")->required()->check(CLI::ExistingDirectory);
+  c.coarse->add_option("--config", a.cgConfig, "configuration whose [averaging] and [cell] apply (default RUN/config.toml)");
+  c.coarse->add_option("--out", a.cgOut, "fields file (default RUN/fields.h5)");
+
+  c.keys = cli.add_subcommand("keys", "print every configuration key (docs/configuration.md)");
+  return c;
+}
+
+// The exit status of the chosen subcommand (exceptions go to main).
+int dispatch(const Commands& c, const Arguments& a) {
+  app::DriverOptions options;
+  options.overwrite = a.overwrite;
+  options.stopAfterSteps = a.stopAfter;
+  if (*c.run) {
+    RunConfig config = loadConfig(a.config);  // parsed, checked and converted once
+    if (a.threads >= 0) config.threads = a.threads;
+    app::installStopHandlers();
+    return app::startRun(config, a.out, options) == app::RunOutcome::stopped ? 130 : 0;
+  }
+  if (*c.resume) {
+    app::installStopHandlers();
+    return app::resumeRun(a.runFolder, options) == app::RunOutcome::stopped ? 130 : 0;
+  }
+  if (*c.check) {
+    const RunConfig config = loadConfig(a.config);  // the same checks as run
+    if (a.print) {
+      std::cout << config.sourceText;  // the resolved text, as a run writes it
+    } else {
+      std::cout << a.config << ": valid (run '" << config.name << "')" << std::endl;
+    }
+    return 0;
+  }
+  if (*c.capillary) app::capillaryValidationCommand(a.config, a.out, std::cout);
+  if (*c.coarse) app::coarseGrainRun(a.runFolder, app::CoarseGrainOptions{a.cgConfig, a.cgOut}, std::cout);
+  if (*c.keys) std::cout << configReferenceTable() << capillaryValidationReferenceTable();
+  return 0;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   CLI::App cli{"wetgran-dem " + wetgran::versionString() +
                ": DEM rheometer for weakly wetted granular materials (split-bottom ring shear cell)"};
   cli.set_version_flag("--version", wetgran::versionString());
   cli.require_subcommand(1);
-
-  std::string config, out, runFolder, cgConfig, cgOut;
-  int threads = -1;
-  bool overwrite = false, print = false;
-  long long stopAfter = -1;
-
-  CLI::App* run = cli.add_subcommand("run", "simulate fill, settle and shear of CONFIG into --out DIR");
-  run->add_option("CONFIG", config, "TOML configuration, e.g. cases/dem/quick.toml")->required()->check(CLI::ExistingFile);
-  run->add_option("--out", out, "run folder (created if needed)")->required();
-  run->add_option("--threads", threads, "OpenMP threads (overrides the file's threads; 0 = all cores)")
-      ->check(CLI::Range(0, 1024));
-  run->add_flag("--overwrite", overwrite, "start afresh in a folder that already holds a run");
-  run->add_option("--stop-after-steps", stopAfter,
-                  "stop (with a checkpoint) after this many steps, as Ctrl-C would")
-      ->check(CLI::NonNegativeNumber);
-
-  CLI::App* resume = cli.add_subcommand("resume", "continue the run in DIR from its checkpoint");
-  resume->add_option("DIR", runFolder, "run folder")->required()->check(CLI::ExistingDirectory);
-  resume->add_option("--stop-after-steps", stopAfter, "stop again after this many steps")
-      ->check(CLI::NonNegativeNumber);
-
-  CLI::App* check = cli.add_subcommand("check", "validate CONFIG without running it");
-  check->add_option("CONFIG", config, "TOML configuration")->required();
-  check->add_flag("--print", print, "print the resolved configuration (every key)");
-
-  CLI::App* capillary = cli.add_subcommand(
-      "capillary-validation", "two spheres pulled apart through a liquid bridge (paper Fig. 7), as CSV");
-  capillary->add_option("CONFIG", config, "e.g. cases/dem/capillary_validation.toml (default: the paper's set-up)");
-  capillary->add_option("--out", out, "folder for capillary_force.csv and rupture.csv")->required();
-
-  CLI::App* coarse = cli.add_subcommand("coarse-grain", "time-average RUN/snapshots into RUN/fields.h5");
-  coarse->add_option("RUN", runFolder, "run folder")->required()->check(CLI::ExistingDirectory);
-  coarse->add_option("--config", cgConfig, "configuration whose [averaging] and [cell] apply (default RUN/config.toml)");
-  coarse->add_option("--out", cgOut, "fields file (default RUN/fields.h5)");
-
-  CLI::App* keys = cli.add_subcommand("keys", "print every configuration key (docs/configuration.md)");
-
+  Arguments arguments;
+  const Commands commands = addCommands(cli, arguments);
   CLI11_PARSE(cli, argc, argv);
-
   try {
-    app::DriverOptions options;
-    options.overwrite = overwrite;
-    options.stopAfterSteps = stopAfter;
-    if (*run) {
-      RunConfig c = loadConfig(config);
-      if (threads >= 0) c.threads = threads;
-      app::installStopHandlers();
-      return app::startRun(c, out, options) == app::RunOutcome::stopped ? 130 : 0;
-    }
-    if (*resume) {
-      app::installStopHandlers();
-      return app::resumeRun(runFolder, options) == app::RunOutcome::stopped ? 130 : 0;
-    }
-    if (*check) {
-      const RunConfig c = loadConfig(config);
-      if (print) {
-        std::cout << c.sourceText;  // the resolved text, as a run writes it
-      } else {
-        std::cout << config << ": valid (run '" << c.name << "')" << std::endl;
-      }
-      return 0;
-    }
-    if (*capillary) {
-      app::capillaryValidationCommand(config, out, std::cout);
-      return 0;
-    }
-    if (*coarse) {
-      app::coarseGrainRun(runFolder, app::CoarseGrainOptions{cgConfig, cgOut}, std::cout);
-      return 0;
-    }
-    if (*keys) {
-      std::cout << configReferenceTable() << capillaryValidationReferenceTable();
-      return 0;
-    }
+    return dispatch(commands, arguments);
   } catch (const ConfigError& error) {
     std::cerr << "wetgran-dem: " << error.what() << std::endl;
     return 2;
@@ -108,5 +119,4 @@ int main(int argc, char** argv) {
     std::cerr << "wetgran-dem: " << error.what() << std::endl;
     return 1;
   }
-  return 0;
 }

@@ -1,10 +1,12 @@
 #pragma once
-// The run loop of `wetgran-dem run` and `wetgran-dem resume`: drives the engine
-// (Simulation) through fill -> settle -> shear and owns everything around it: the run
-// folder, ParaView files, raw snapshots, on-line time averaging, checkpoints at a
-// wall-clock interval and at the end, the progress line, and a clean stop on Ctrl-C or
-// SIGTERM (checkpoint, then exit). A resumed run continues the same trajectory, bit for
-// bit for the same thread count, and writes the same files as an uninterrupted one.
+// `wetgran-dem run` and `wetgran-dem resume`: prepare the run folder, fix the thread
+// count, write RUN/config.toml (the resolved text of the configuration as read and
+// checked once by dem/config), then hand one session to RunLoop (dem/app/runLoop),
+// which drives the experiment (Simulation) through fill -> settle -> shear with its
+// ParaView files, raw snapshots, on-line time averaging, checkpoints, progress line
+// and clean stop on Ctrl-C or SIGTERM. A resumed run reads the checkpoint's copy of
+// the configuration and continues the same trajectory, bit for bit for the same
+// thread count, writing the same files as an uninterrupted one.
 #include <cstdint>
 #include <iosfwd>
 #include <string>

@@ -39,15 +39,8 @@ KeySpec realKey(std::string path, std::string unit, double toSI, double min, boo
 // A real key in degrees held as an Angle: converted to radians here, once.
 KeySpec angleKey(std::string path, double min, bool minOpen, double max, bool maxOpen,
                  std::string description, std::function<Angle&(RunConfig&)> field) {
-  KeySpec k;
-  k.path = std::move(path);
-  k.type = KeyType::real;
-  k.unit = "degree";
-  k.min = min;
-  k.minOpen = minOpen;
-  k.max = max;
-  k.maxOpen = maxOpen;
-  k.description = std::move(description);
+  KeySpec k = realKey(std::move(path), "degree", 1, min, minOpen, max, maxOpen,
+                      std::move(description), nullptr);
   k.set = [field](RunConfig& c, const KeyValue& v) { field(c) = Angle::fromDegrees(std::get<double>(v)); };
   k.get = [field](const RunConfig& c) { return KeyValue(field(const_cast<RunConfig&>(c)).degrees()); };
   return k;
