@@ -140,7 +140,8 @@ void cellRules(Rules& r, bool ordered) {
             r.shown("cell.sector_angle_deg") + " is too narrow at " + r.shown("cell.inner_radius_mm") +
                 ": its chord there, " + number(millimetres(chord)) +
                 " mm, must exceed twice the interaction range " + number(millimetres(reach)) +
-                " mm (two particle radii + bridge rupture distance + " +
+                " mm (the largest particle's diameter" + (cap.law != CapillaryLaw::none ? std::string(
+                    ", the bridges' rupture distance (Eq. 12)") : std::string()) + " and " +
                 r.shown("protocol.neighbour_skin_mm") + ")");
 }
 
