@@ -75,7 +75,7 @@ double timeStepRule(Rules& r) {
   const ContactParameters& contact = c.material.contact;
   double tc = 0.0;
   try {
-    tc = contactDuration(contact.normalStiffness, contact.normalDamping, 0.5 * mass);
+    tc = contactDuration(contact.normal.stiffness, contact.normal.damping, 0.5 * mass);
   } catch (const std::invalid_argument& error) {
     r.require(false, "material.contact.normal_damping",
               r.shown("material.contact.normal_damping") + " and " +
@@ -132,8 +132,7 @@ void cellRules(Rules& r, bool ordered) {
   double reach = 2.0 * rMax + c.protocol.neighbourSkin;
   const CapillaryParameters& cap = c.material.capillary;
   if (cap.law != CapillaryLaw::none) {
-    reach += ruptureDistance(smallestRadius(c.material), cap.bridgeVolume,
-                             cap.contactAngleDeg * M_PI / 180.0);  // Eq. 12
+    reach += capillaryLawRow(cap.law).reach(cap, smallestRadius(c.material));  // Eq. 12
   }
   const double chord = 2.0 * cell.innerRadius * std::sin(0.5 * cell.sectorAngle.radians());
   r.require(chord > 2.0 * reach, "cell.sector_angle_deg",
