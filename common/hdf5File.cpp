@@ -102,6 +102,7 @@ void Hdf5File::createGroup(const std::string& group) {
 }
 
 bool Hdf5File::exists(const std::string& object) const {
+  if (object.empty() || object == "/") return true;  // the root group always exists
   // H5Lexists needs every parent to exist, so walk the path one link at a time.
   std::string partial;
   std::size_t start = object.front() == '/' ? 1 : 0;

@@ -56,6 +56,8 @@ TEST(Hdf5File, RoundTripOfEveryKind) {
   EXPECT_TRUE(f.hasAttribute("/g", "x"));
   EXPECT_FALSE(f.hasAttribute("/g", "y"));
   EXPECT_FALSE(f.hasAttribute("/nowhere", "x"));
+  EXPECT_FALSE(f.hasAttribute("/", "x"));
+  EXPECT_TRUE(f.exists("/"));
   EXPECT_TRUE(f.exists("/g/d"));
   EXPECT_FALSE(f.exists("/h/d"));
   fs::remove(path);

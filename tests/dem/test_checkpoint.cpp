@@ -5,9 +5,11 @@
 
 #include "tests/dem/test_io_folder.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <random>
 
+#include "common/hdf5File.hpp"
 #include "dem/io/checkpointFile.hpp"
 #include "dem/io/snapshotFile.hpp"
 
@@ -125,5 +127,42 @@ TEST(CheckpointFile, BadFilesAreNamed) {
   Snapshot s;
   writeSnapshot(snapshot, s, RunConfig{});
   expectNamed(snapshot, "not a wetgran-dem checkpoint");
+  fs::remove_all(folder);
+}
+
+// Checkpoints and snapshots share one list of /particles columns
+// (dem/io/particleColumns): each file holds exactly its documented datasets
+// (docs/file-formats.md), with the documented row counts, so an old file stays readable.
+TEST(ParticleColumns, CheckpointAndSnapshotHoldTheirDocumentedDatasets) {
+  const fs::path folder = freshFolder("columns");
+  const SimulationState state = randomState(13, 5);
+  RunConfig config;
+  config.sourceText = "name = \"columns\"\n";
+  const std::string checkpoint = (folder / "checkpoint.h5").string();
+  io::writeCheckpoint(checkpoint, state, config);
+  Snapshot snapshot;
+  static_cast<Particles&>(snapshot) = state.particles;
+  const std::string snapshotPath = (folder / "snapshot.h5").string();
+  writeSnapshot(snapshotPath, snapshot, config);
+
+  const std::vector<std::string> all{"id", "mobility", "radius", "mass", "inertia", "position",
+                                     "velocity", "angularVelocity", "force", "torque"};
+  const std::vector<std::string> inSnapshot{"id", "mobility", "radius", "mass", "position", "velocity",
+                                            "angularVelocity"};
+  const wetgran::common::Hdf5File c(checkpoint, wetgran::common::Hdf5File::Mode::read);
+  const wetgran::common::Hdf5File s(snapshotPath, wetgran::common::Hdf5File::Mode::read);
+  for (const std::string& name : all) {
+    const std::string path = "/particles/" + name;
+    EXPECT_TRUE(c.exists(path)) << path;
+    const bool wanted = std::find(inSnapshot.begin(), inSnapshot.end(), name) != inSnapshot.end();
+    EXPECT_EQ(s.exists(path), wanted) << path;
+  }
+  EXPECT_EQ(c.readUint8("/particles/mobility").size(), 13u);
+  EXPECT_EQ(c.readVec3("/particles/torque").size(), 13u);
+  EXPECT_EQ(s.readUint64("/particles/id"), state.particles.id);
+  // What a snapshot does not carry stays empty when it is read back.
+  const Snapshot back = readSnapshot(snapshotPath);
+  EXPECT_EQ(back.position, state.particles.position);
+  EXPECT_TRUE(back.inertia.empty() && back.force.empty() && back.torque.empty());
   fs::remove_all(folder);
 }

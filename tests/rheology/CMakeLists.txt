@@ -10,6 +10,7 @@ wetgran_add_test(test_rheology
     test_rheometerCsv.cpp
     test_cellTable.cpp
     test_writers.cpp
+    test_flowRules.cpp
   LIBS wetgran_rheology)
 
 # The command end to end (needs the wetgran-fit executable).
