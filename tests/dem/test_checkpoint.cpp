@@ -135,7 +135,7 @@ TEST(CheckpointFile, BadFilesAreNamed) {
 // (docs/file-formats.md), with the documented row counts, so an old file stays readable.
 TEST(ParticleColumns, CheckpointAndSnapshotHoldTheirDocumentedDatasets) {
   const fs::path folder = freshFolder("columns");
-  const SimulationState state = randomState(13, 5);
+  const RheometerState state = randomState(13, 5);
   RunConfig config;
   config.sourceText = "name = \"columns\"\n";
   const std::string checkpoint = (folder / "checkpoint.h5").string();
