@@ -4,6 +4,10 @@
 
 #include <stdexcept>
 
+#include "dem/interaction/pairForceKernel.hpp"
+#include "dem/interaction/willettFull.hpp"
+#include "dem/interaction/willettSimple.hpp"
+
 namespace wetgran::dem {
 
 namespace {
@@ -21,6 +25,18 @@ double touching(const CapillaryParameters&, double) { return 0.0; }
 // Eq. 12: a bridge reaches s_crit of the smallest particle beyond touching.
 double bridgeReach(const CapillaryParameters& p, double smallestRadius) {
   return liquidBridgeReach(p, smallestRadius);
+}
+
+// Eq. 11 (scalar callers: R / V_b, see willettSimple.hpp).
+double willettSimpleBridge(const PairLaw& law, double gap, double radius) {
+  return willettSimpleForce(gap, radius, law.surfaceTension, law.cosTheta, radius / law.bridgeVolume);
+}
+
+// Willett et al. 2000, appendix: one set of coefficients for a monodisperse packing.
+double willettFullBridge(const PairLaw& law, double gap, double radius) {
+  return law.fullPerPair
+             ? willettFull(gap, radius, law.surfaceTension, law.bridgeVolume, law.contactAngleRad)
+             : willettFull(gap, radius, law.surfaceTension, law.bridgeVolume, law.full);
 }
 
 // The liquid bridge's keys, the same for every capillary law.
@@ -43,13 +59,13 @@ std::vector<ContactLawRow> makeRows() {
   const LawKind mech = LawKind::mechanical, cap = LawKind::capillary;
   const CapillaryLaw dry = CapillaryLaw::none;
   return {
-      // name, kind, table, capillary variant, keys, reach, description
+      // name, kind, table, capillary variant, keys, reach, bridge force, description
       {"normal_spring_dashpot", mech, contact, dry,
        {{"normal_stiffness", "N/m", 1, false, 0, open, huge, closed, "k_n, normal spring (Eq. 8)",
          [](C& c, B&) -> double& { return c.normal.stiffness; }},
         {"normal_damping", "kg/s", 1, false, 0, closed, 1e3, closed, "gamma_n, normal dashpot (Eq. 8)",
          [](C& c, B&) -> double& { return c.normal.damping; }}},
-       touching, "Eq. 8"},
+       touching, nullptr, "Eq. 8"},
       {"tangential_spring_coulomb", mech, contact, dry,
        {{"tangential_stiffness", "N/m", 1, false, 0, closed, huge, closed,
          "k_t, tangential spring (Eq. 9)", [](C& c, B&) -> double& { return c.tangential.stiffness; }},
@@ -58,25 +74,26 @@ std::vector<ContactLawRow> makeRows() {
         {"friction_coefficient", "", 1, false, 0, closed, 10, closed,
          "mu_C, Coulomb limit |f_t| <= mu_C f_n (Eq. 10)",
          [](C& c, B&) -> double& { return c.tangential.friction; }}},
-       touching, "Eq. 9-10"},
+       touching, nullptr, "Eq. 9-10"},
       {"rolling_resistance", mech, contact, dry,
        {{"rolling_stiffness", "N/m", 1, false, 0, closed, huge, closed,
          "rolling resistance spring; 0 = off (paper)", [](C& c, B&) -> double& { return c.rolling.stiffness; }},
         {"rolling_friction_coefficient", "", 1, false, 0, closed, 10, closed,
          "Coulomb-type limit of the rolling resistance",
          [](C& c, B&) -> double& { return c.rolling.friction; }}},
-       touching, "Luding 2008"},
+       touching, nullptr, "Luding 2008"},
       {"torsion_resistance", mech, contact, dry,
        {{"torsion_stiffness", "N/m", 1, false, 0, closed, huge, closed,
          "torsion resistance spring; 0 = off (paper)", [](C& c, B&) -> double& { return c.torsion.stiffness; }},
         {"torsion_friction_coefficient", "", 1, false, 0, closed, 10, closed,
          "Coulomb-type limit of the torsion resistance",
          [](C& c, B&) -> double& { return c.torsion.friction; }}},
-       touching, "Luding 2008"},
-      {"none", cap, capillary, CapillaryLaw::none, {}, touching, "dry"},
-      {"willett_simple", cap, capillary, CapillaryLaw::willettSimple, bridgeKeys(), bridgeReach, "Eq. 11"},
+       touching, nullptr, "Luding 2008"},
+      {"none", cap, capillary, CapillaryLaw::none, {}, touching, nullptr, "dry"},
+      {"willett_simple", cap, capillary, CapillaryLaw::willettSimple, bridgeKeys(), bridgeReach,
+       willettSimpleBridge, "Eq. 11"},
       {"willett_full", cap, capillary, CapillaryLaw::willettFull, bridgeKeys(), bridgeReach,
-       "Willett et al. (2000) appendix closed form"},
+       willettFullBridge, "Willett et al. (2000) appendix closed form"},
   };
 }
 

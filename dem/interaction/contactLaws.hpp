@@ -21,6 +21,8 @@
 
 namespace wetgran::dem {
 
+struct PairLaw;  // the pair kernel's constants of the chosen laws (pairForceKernel.hpp)
+
 // The mechanical laws of a contact (Eq. 8-10, rolling and torsion), always on.
 struct ContactParameters {
   NormalSpringDashpotParameters normal;   // Eq. 8
@@ -29,7 +31,7 @@ struct ContactParameters {
   TorsionResistanceParameters torsion;    // zero by default
 };
 
-// Which closed form gives the bridge force: the rows of kind `capillary` below.
+// Which closed form gives the bridge force: the rows of kind `capillary` (contactLaws.cpp).
 enum class CapillaryLaw {
   none,           // dry material
   willettSimple,  // Eq. 11 (paper)
@@ -65,6 +67,9 @@ struct ContactLawRow {
   std::vector<LawParameterKey> keys;  // keys shared by two rows are listed by both
   // How far beyond touching the law acts for the smallest radius [m] (0 = touching).
   double (*reach)(const CapillaryParameters&, double smallestRadius);
+  // Capillary rows: the bridge force for a gap s (<= 0 in contact) and bridge radius,
+  // as the contact records and the kernel's scalar pass evaluate it; null for none.
+  double (*bridgeForce)(const PairLaw&, double gap, double bridgeRadius);
   const char* description;    // capillary rows: its meaning in the law choice key
 };
 

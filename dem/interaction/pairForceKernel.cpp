@@ -25,6 +25,7 @@ PairLaw makePairLaw(const ContactParameters& c, const CapillaryParameters& cap, 
   law.muo = c.torsion.friction;
   law.dt = dt;
   law.capillary = cap.law;
+  law.bridgeForce = capillaryLawRow(cap.law).bridgeForce;
   if (cap.law != CapillaryLaw::none) {
     law.contactAngleRad = cap.contactAngle;
     law.surfaceTension = cap.surfaceTension;
@@ -38,19 +39,14 @@ PairLaw makePairLaw(const ContactParameters& c, const CapillaryParameters& cap, 
 }
 
 double capillaryForce(const PairLaw& law, double gap, double radius) {
-  switch (law.capillary) {
-    case CapillaryLaw::willettSimple:
-      return willettSimpleForce(gap, radius, law.surfaceTension, law.cosTheta, radius / law.bridgeVolume);
-    case CapillaryLaw::willettFull:
-      return law.fullPerPair
-                 ? willettFull(gap, radius, law.surfaceTension, law.bridgeVolume, law.contactAngleRad)
-                 : willettFull(gap, radius, law.surfaceTension, law.bridgeVolume, law.full);
-    default:
-      return 0.0;
-  }
+  return law.bridgeForce ? law.bridgeForce(law, gap, radius) : 0.0;
 }
 
 namespace {
+
+// How a block evaluates the capillary bridges: not at all (dry), Eq. 11 inside the
+// vectorised pass, or a scalar pass through the law row's bridge force.
+enum class BridgePass { none, willettSimpleVectorised, scalar };
 
 // Block-local copies of the pair data in structure-of-arrays form: the gather pass
 // fills them (indirect loads, scalar), the compute pass then runs on contiguous arrays
@@ -108,28 +104,17 @@ struct PairScratch {
   }
 }
 
-template <CapillaryLaw Law>
-[[gnu::always_inline]] inline void pairBlock(const PairLaw& law, const PairKernelInput& in,
-                                             std::size_t k0, std::size_t k1, PairBlockResult& out) {
-  thread_local PairScratch scratch;
-  PairScratch& b = scratch;
-  const double* __restrict rad = in.radius;
-  const std::uint32_t* __restrict pi = in.first;
-  const std::uint32_t* __restrict pj = in.second;
-  const std::uint8_t* __restrict img = in.image;
-  double* __restrict chi = in.tangential->data();
-  std::uint8_t* __restrict bridge = in.bridge;
-  const std::size_t m = k1 - k0;
-
-  gatherBlock(in, k0, m, Law != CapillaryLaw::none, b);
-
+// Pass 2 of a block: all pair forces, contiguous arrays only (vectorised): Eq. 7-10 and,
+// for willettSimple, Eq. 11-12; springs and bridge states updated in the scratch.
+template <BridgePass Pass>
+[[gnu::always_inline]] inline void computeBlock(const PairLaw& law, std::size_t m, PairScratch& b,
+                                                PairBlockResult& out) {
   const double kn = law.kn, gn = law.gn, kt = law.kt, gt = law.gt, mu = law.mu, dt = law.dt;
   const double invKt = inverseStiffness(kt);
   const double sigma = law.surfaceTension, cosT = law.cosTheta, vb = law.bridgeVolume;
   const double invVb = vb > 0.0 ? 1.0 / vb : 0.0;
   const double sA = law.sCritA, sB = law.sCritB;
 
-  // Pass 2: all pair forces of the block, contiguous arrays only (vectorised).
 #pragma omp simd
   for (std::size_t q = 0; q < m; ++q) {
     const double dx = b.dx[q], dy = b.dy[q], dz = b.dz[q];
@@ -164,7 +149,7 @@ template <CapillaryLaw Law>
     b.cz[q] = on * cz;
     // Eq. 11-12: bridge formed at contact, kept while s <= s_crit.
     double fc = 0.0;
-    if constexpr (Law == CapillaryLaw::willettSimple) {
+    if constexpr (Pass == BridgePass::willettSimpleVectorised) {
       const double rb = bridgeRadius(ri, rj);
       const double intact = bridgeIntact(delta, b.br[q] != 0.0, sA, sB, rb) ? 1.0 : 0.0;
       b.br[q] = intact;
@@ -184,70 +169,93 @@ template <CapillaryLaw Law>
     out.tjz[q] = -aj * nfz;
   }
 
-  // The full Willett form (logs and exps): a scalar pass over the block.
-  if constexpr (Law == CapillaryLaw::willettFull) {
-    for (std::size_t q = 0; q < m; ++q) {
-      const double dx = b.dx[q], dy = b.dy[q], dz = b.dz[q];
-      const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
-      const double ri = b.ri[q], rj = b.rj[q], rb = bridgeRadius(ri, rj);
-      const double delta = ri + rj - r, s = -delta;
-      const bool intact = bridgeIntact(delta, b.br[q] != 0.0, sA, sB, rb);
-      b.br[q] = intact ? 1.0 : 0.0;
-      if (!intact) continue;
-      const double fc = capillaryForce(law, s, rb) / r;
-      out.fx[q] -= fc * dx;
-      out.fy[q] -= fc * dy;
-      out.fz[q] -= fc * dz;
-    }
-  }
+}
 
+// Any other capillary law (the full Willett form: logs and exps), a scalar pass over
+// the block through its row's bridge force (contactLaws.cpp).
+[[gnu::always_inline]] inline void scalarBridgeBlock(const PairLaw& law, std::size_t m,
+                                                     PairScratch& b, PairBlockResult& out) {
+  const double sA = law.sCritA, sB = law.sCritB;
+  for (std::size_t q = 0; q < m; ++q) {
+    const double dx = b.dx[q], dy = b.dy[q], dz = b.dz[q];
+    const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
+    const double ri = b.ri[q], rj = b.rj[q], rb = bridgeRadius(ri, rj);
+    const double delta = ri + rj - r, s = -delta;
+    const bool intact = bridgeIntact(delta, b.br[q] != 0.0, sA, sB, rb);
+    b.br[q] = intact ? 1.0 : 0.0;
+    if (!intact) continue;
+    const double fc = capillaryForce(law, s, rb) / r;
+    out.fx[q] -= fc * dx;
+    out.fy[q] -= fc * dy;
+    out.fz[q] -= fc * dz;
+  }
+}
+
+// Rolling and torsion resistance (off by default): a scalar pass over the block.
+[[gnu::always_inline]] inline void rollingTorsionBlock(const PairLaw& law, const PairKernelInput& in,
+                                                       std::size_t k0, std::size_t m,
+                                                       PairBlockResult& out) {
+  const double* __restrict rad = in.radius;
+  const std::uint32_t* __restrict pi = in.first;
+  const std::uint32_t* __restrict pj = in.second;
+  const std::uint8_t* __restrict img = in.image;
+  for (std::size_t q = 0; q < m; ++q) {
+    const std::size_t k = k0 + q;
+    const std::uint32_t i = pi[k], j = pj[k];
+    const int c = img[k];
+    const Vec3* X = in.x;
+    const Vec3* V = in.v;
+    const Vec3* W = in.w;
+    const Vec3 d = X[i] - in.images->position(X[j], c);
+    const double r = d.norm();
+    const double delta = rad[i] + rad[j] - r;
+    const Vec3 n = d / r;
+    const Vec3 wrel = W[i] - in.images->vector(W[j], c);
+    const double reff = rad[i] * rad[j] / (rad[i] + rad[j]);
+    const double vn = (V[i] - in.images->vector(V[j], c)).dot(n);
+    const double fn = delta > 0.0 ? normalSpringDashpotForce(law.kn, law.gn, delta, vn) : 0.0;
+    Vec3 t = Vec3::Zero();
+    if (in.rolling) {
+      if (delta > 0.0)
+        t += rollingTorque(in.rolling[k], n, wrel, reff, law.dt, fn, law.kr, law.mur);
+      else
+        in.rolling[k].setZero();
+    }
+    if (in.torsion) {
+      if (delta > 0.0)
+        t += torsionTorque(in.torsion[k], n, wrel, reff, law.dt, fn, law.ko, law.muo);
+      else
+        in.torsion[k].setZero();
+    }
+    out.tix[q] += t.x();
+    out.tiy[q] += t.y();
+    out.tiz[q] += t.z();
+    out.tjx[q] -= t.x();
+    out.tjy[q] -= t.y();
+    out.tjz[q] -= t.z();
+  }
+}
+
+template <BridgePass Pass>
+[[gnu::always_inline]] inline void pairBlock(const PairLaw& law, const PairKernelInput& in,
+                                             std::size_t k0, std::size_t k1, PairBlockResult& out) {
+  thread_local PairScratch scratch;
+  PairScratch& b = scratch;
+  double* __restrict chi = in.tangential->data();
+  std::uint8_t* __restrict bridge = in.bridge;
+  const std::size_t m = k1 - k0;
+  gatherBlock(in, k0, m, Pass != BridgePass::none, b);
+  computeBlock<Pass>(law, m, b, out);
+  if constexpr (Pass == BridgePass::scalar) scalarBridgeBlock(law, m, b, out);
   // Write the histories back.
   for (std::size_t q = 0; q < m; ++q) {
     const std::size_t k = k0 + q;
     chi[3 * k] = b.cx[q];
     chi[3 * k + 1] = b.cy[q];
     chi[3 * k + 2] = b.cz[q];
-    if constexpr (Law != CapillaryLaw::none) bridge[k] = b.br[q] != 0.0 ? 1 : 0;
+    if constexpr (Pass != BridgePass::none) bridge[k] = b.br[q] != 0.0 ? 1 : 0;
   }
-
-  // Rolling and torsion resistance: off by default, scalar pass when on.
-  if (in.rolling || in.torsion) {
-    for (std::size_t q = 0; q < m; ++q) {
-      const std::size_t k = k0 + q;
-      const std::uint32_t i = pi[k], j = pj[k];
-      const int c = img[k];
-      const Vec3* X = in.x;
-      const Vec3* V = in.v;
-      const Vec3* W = in.w;
-      const Vec3 d = X[i] - in.images->position(X[j], c);
-      const double r = d.norm();
-      const double delta = rad[i] + rad[j] - r;
-      const Vec3 n = d / r;
-      const Vec3 wrel = W[i] - in.images->vector(W[j], c);
-      const double reff = rad[i] * rad[j] / (rad[i] + rad[j]);
-      const double vn = (V[i] - in.images->vector(V[j], c)).dot(n);
-      const double fn = delta > 0.0 ? normalSpringDashpotForce(law.kn, law.gn, delta, vn) : 0.0;
-      Vec3 t = Vec3::Zero();
-      if (in.rolling) {
-        if (delta > 0.0)
-          t += rollingTorque(in.rolling[k], n, wrel, reff, law.dt, fn, law.kr, law.mur);
-        else
-          in.rolling[k].setZero();
-      }
-      if (in.torsion) {
-        if (delta > 0.0)
-          t += torsionTorque(in.torsion[k], n, wrel, reff, law.dt, fn, law.ko, law.muo);
-        else
-          in.torsion[k].setZero();
-      }
-      out.tix[q] += t.x();
-      out.tiy[q] += t.y();
-      out.tiz[q] += t.z();
-      out.tjx[q] -= t.x();
-      out.tjy[q] -= t.y();
-      out.tjz[q] -= t.z();
-    }
-  }
+  if (in.rolling || in.torsion) rollingTorsionBlock(law, in, k0, m, out);
 }
 
 }  // namespace
@@ -268,13 +276,13 @@ void computePairBlock(const PairLaw& law, const PairKernelInput& in, std::size_t
                       std::size_t k1, PairBlockResult& out) {
   switch (law.capillary) {
     case CapillaryLaw::none:
-      pairBlock<CapillaryLaw::none>(law, in, k0, k1, out);
+      pairBlock<BridgePass::none>(law, in, k0, k1, out);
       break;
     case CapillaryLaw::willettSimple:
-      pairBlock<CapillaryLaw::willettSimple>(law, in, k0, k1, out);
+      pairBlock<BridgePass::willettSimpleVectorised>(law, in, k0, k1, out);
       break;
-    case CapillaryLaw::willettFull:
-      pairBlock<CapillaryLaw::willettFull>(law, in, k0, k1, out);
+    default:  // every other capillary law: its row's bridge force, scalar
+      pairBlock<BridgePass::scalar>(law, in, k0, k1, out);
       break;
   }
 }

@@ -38,6 +38,9 @@ struct PairLaw {
   WillettFullCoefficients full;   // only for willettFull, monodisperse coefficients
   bool fullPerPair = false;       // polydisperse: recompute f1..f4 per pair
   double contactAngleRad = 0;
+  // The capillary row's force (contactLaws.cpp): the kernel's scalar pass and the
+  // contact records call it; null when dry.
+  double (*bridgeForce)(const PairLaw&, double gap, double radius) = nullptr;
   // Rolling / torsion resistance (zero = off).
   double kr = 0, mur = 0, ko = 0, muo = 0;
 };
