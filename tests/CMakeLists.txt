@@ -16,3 +16,7 @@ add_subdirectory(coarse_graining)
 add_subdirectory(rheology)
 add_subdirectory(chain)
 add_subdirectory(foam_solver)
+
+# The folders are the layers (docs/architecture.md): no include reaches up.
+add_test(NAME Layers.NoIncludeReachesUp
+         COMMAND ${CMAKE_SOURCE_DIR}/tests/layering/checkLayers.sh ${CMAKE_SOURCE_DIR})

@@ -53,8 +53,8 @@ class CylindricalGrid {
   double sectorAngle_;
 };
 
-// How far above the fill height the grid reaches: the free surface rises a little
-// when the material dilates under shear, and empty cells are flagged, not harmful.
-inline constexpr double gridHeightFactor = 1.25;
+// How far above the fill height the grid reaches (dem/config/parameters.hpp, where the
+// configuration rules read it too).
+inline constexpr double gridHeightFactor = averagingGridHeightFactor;
 
 }  // namespace wetgran::dem::cg

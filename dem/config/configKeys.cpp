@@ -1,3 +1,7 @@
+// The one list of configuration keys (makeKeys: a table of ~170 rows, one per key,
+// kept whole so that a reader sees every key, unit and range in one place; the
+// contact-law keys come from dem/interaction/contactLaws). Just over 400 lines for
+// that reason.
 #include "dem/config/configKeys.hpp"
 
 #include <algorithm>

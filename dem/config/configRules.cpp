@@ -4,7 +4,6 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "dem/coarse_graining/cylindricalGrid.hpp"
 #include "dem/config/configKeys.hpp"
 #include "dem/geometry/particleRadius.hpp"
 #include "dem/interaction/contactDuration.hpp"
@@ -187,10 +186,10 @@ void averagingGridRules(Rules& r) {
             r.shown("averaging.radial_cell_size_mm") + " must be at most the gap r_o - r_i = " +
                 number(millimetres(gap)) + " mm (" + r.shown("cell.inner_radius_mm") + ", " +
                 r.shown("cell.outer_radius_mm") + ")");
-  const double height = cg::gridHeightFactor * c.cell.fillHeight;
+  const double height = averagingGridHeightFactor * c.cell.fillHeight;
   r.require(c.averaging.verticalCellSize <= height, "averaging.vertical_cell_size_mm",
             r.shown("averaging.vertical_cell_size_mm") + " must be at most the grid height " +
-                number(millimetres(height)) + " mm (" + number(cg::gridHeightFactor) + " x " +
+                number(millimetres(height)) + " mm (" + number(averagingGridHeightFactor) + " x " +
                 r.shown("cell.fill_height_mm") + ")");
 }
 
@@ -219,6 +218,12 @@ std::vector<RuleViolation> ruleViolations(const RunConfig& config, const KeyOrig
   cellRules(rules, ordered);
   averagingGridRules(rules);
   intervalRules(rules, timeStepRule(rules));
+  return std::move(rules.violations);
+}
+
+std::vector<RuleViolation> cellRuleViolations(const RunConfig& config, const std::string& file) {
+  Rules rules(config, {}, file);
+  cellRules(rules, radiiRules(rules));
   return std::move(rules.violations);
 }
 

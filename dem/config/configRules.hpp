@@ -48,4 +48,8 @@ struct RuleViolation {
 std::vector<RuleViolation> ruleViolations(const RunConfig& config, const KeyOrigins& origins,
                                           const std::string& file);
 
+// The cell's rules alone (radii, gap, fill height, sector): what the split-bottom
+// rheometer checks of a configuration made in code, which has not been read.
+std::vector<RuleViolation> cellRuleViolations(const RunConfig& config, const std::string& file);
+
 }  // namespace wetgran::dem::config

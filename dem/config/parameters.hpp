@@ -61,6 +61,10 @@ struct OutputParameters {
 
 enum class AveragingKernel { centreInVolume, gauss, lucy };
 
+// How far above the fill height the averaging grid reaches: the free surface rises a
+// little when the material dilates under shear, and empty cells are flagged, not harmful.
+inline constexpr double averagingGridHeightFactor = 1.25;
+
 // Micro-macro transition (paper 4.1): on-line time averaging during the shear phase,
 // and the same numbers off-line from saved snapshots (dem/coarse_graining).
 struct CoarseGrainingParameters {

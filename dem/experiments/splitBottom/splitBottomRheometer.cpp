@@ -6,8 +6,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "dem/experiments/splitBottom/splitBottomCell.hpp"
+#include "dem/config/configRules.hpp"
 #include "dem/engine/demEngine.hpp"
+#include "dem/experiments/splitBottom/splitBottomCell.hpp"
 
 namespace wetgran::dem {
 
@@ -17,20 +18,15 @@ constexpr double kGravity = 9.81;
 constexpr double kPacking = 0.62;       // random packing of nearly frictionless spheres
 constexpr int kSettleCheckInterval = 100;  // steps between kinetic-energy checks
 
-void checkCell(const RunConfig& c) {
-  const CellGeometry& g = c.cell;
-  std::ostringstream m;
-  if (!(g.innerRadius > 0.0 && g.innerRadius < g.splitRadius && g.splitRadius < g.outerRadius))
-    m << "cell: need 0 < inner_radius < split_radius < outer_radius (got " << g.innerRadius << ", "
-      << g.splitRadius << ", " << g.outerRadius << " m)";
-  else if (!(g.fillHeight > 2.0 * c.material.diameter))
-    m << "cell: fill_height " << g.fillHeight << " m must exceed two particle diameters";
-  else if (!(g.sectorAngle.degrees() > 0.0 && g.sectorAngle.degrees() <= 360.0))
-    m << "cell: sector_angle " << g.sectorAngle.degrees() << " deg must be in (0, 360]";
-  else if (g.sectorAngle.degrees() < 360.0 && g.sectorAngle.degrees() > 180.0)
-    m << "cell: a periodic sector must be at most 180 deg (or 360 for the full ring), got "
-      << g.sectorAngle.degrees();
-  if (!m.str().empty()) throw std::invalid_argument(m.str());
+// A RunConfig made in code (tests, benchmarks) has not been through the reader: apply
+// the cell's rules (dem/config/configRules, the one place they live) before building.
+void checkConfiguration(const RunConfig& c) {
+  const auto violations =
+      config::cellRuleViolations(c, c.sourceFile.empty() ? "configuration" : c.sourceFile);
+  if (violations.empty()) return;
+  std::string m = violations.front().message;
+  for (std::size_t k = 1; k < violations.size(); ++k) m += "\n" + violations[k].message;
+  throw std::invalid_argument(m);
 }
 
 DemEngineSettings settingsFor(const RunConfig& c) {
@@ -141,7 +137,7 @@ struct SplitBottomRheometer::Impl {
 };
 
 SplitBottomRheometer::SplitBottomRheometer(const RunConfig& config) : impl_(new Impl) {
-  checkCell(config);
+  checkConfiguration(config);
   impl_->config = config;
   double fillTop = 0.0;
   Particles p = buildCell(config, fillTop);
@@ -152,7 +148,7 @@ SplitBottomRheometer::SplitBottomRheometer(const RunConfig& config) : impl_(new 
 
 SplitBottomRheometer::SplitBottomRheometer(const RunConfig& config, const RheometerState& state)
     : impl_(new Impl) {
-  checkCell(config);
+  checkConfiguration(config);
   impl_->config = config;
   impl_->fillDuration = resumedFillDuration(config, state);
   DemEngineSettings s = settingsFor(config);
