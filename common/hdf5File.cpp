@@ -2,6 +2,7 @@
 
 #include <hdf5.h>
 
+#include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <functional>
@@ -15,14 +16,29 @@ static_assert(sizeof(hid_t) == sizeof(std::int64_t), "HDF5 >= 1.10 expected (64-
 
 namespace {
 
-// HDF5 prints its own error stack to stderr by default; we report through exceptions
-// that name the file instead, so the stack is switched off once per process.
+// Once per process, before any other HDF5 call (H5dont_atexit must come first):
+//  - HDF5 prints its own error stack to stderr by default; we report through
+//    exceptions that name the file instead, so the stack is switched off.
+//  - HDF5 1.10 cannot recover from a failed H5Fclose (a full disk: its last metadata
+//    flush fails): the file stays registered with its shared part half torn down, and
+//    the library's shutdown at exit (H5_term_library -> H5F__close_cb) then crashes
+//    with SIGSEGV, after our clear message. Neither H5F_CLOSE_STRONG nor a second
+//    H5Fclose nor an explicit H5close avoids it (each crashes the same way). So the
+//    library is not shut down at exit: every file we open is closed by its Hdf5File
+//    (RAII), and what a failed close leaves behind is released by the operating
+//    system with the process (issue 17, item 3).
 void silenceHdf5ErrorStack() {
   static const bool silenced = [] {
+    H5dont_atexit();
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
     return true;
   }();
   (void)silenced;
+}
+
+// What the operating system said about the last failed write, for "(disk full?: ...)".
+std::string writeFailureReason(int error) {
+  return error == 0 ? std::string("disk full?") : std::string("disk full?: ") + std::strerror(error);
 }
 
 // Closes an HDF5 handle of any kind on scope exit.
@@ -87,9 +103,13 @@ Hdf5File::~Hdf5File() {
 
 void Hdf5File::close() {
   if (file_ < 0) return;
+  errno = 0;
   const herr_t status = H5Fclose(file_);
+  const int error = errno;
+  // A failed close is never retried: HDF5 keeps the id but not a usable file behind
+  // it (silenceHdf5ErrorStack); the caller removes the file.
   file_ = -1;
-  if (status < 0) fail("cannot flush and close the file (disk full?)");
+  if (status < 0) fail("cannot flush and close the file (" + writeFailureReason(error) + ")");
 }
 
 void Hdf5File::fail(const std::string& what) const {
@@ -128,9 +148,10 @@ void Hdf5File::writeRaw(const std::string& name, std::int64_t fileType, std::int
   Handle set(H5Dcreate2(file_, name.c_str(), fileType, space.get(), H5P_DEFAULT, H5P_DEFAULT,
                         H5P_DEFAULT));
   if (!set.valid()) fail("cannot create dataset '" + name + "'");
+  errno = 0;
   if (rows * columns > 0 &&
       H5Dwrite(set.get(), memoryType, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0) {
-    fail("cannot write dataset '" + name + "' (disk full?)");
+    fail("cannot write dataset '" + name + "' (" + writeFailureReason(errno) + ")");
   }
 }
 

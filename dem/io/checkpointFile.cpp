@@ -35,7 +35,7 @@ std::vector<T> readColumn(const Hdf5File& file, const std::string& name, std::si
 void writeCheckpoint(const std::string& path, const RheometerState& state, const RunConfig& config) {
   const Particles& p = state.particles;
   writeAtomically(path, [&](const std::string& temporary) {
-    Hdf5File file(temporary, Hdf5File::Mode::create);
+    Hdf5File file(temporary, Hdf5File::Mode::create, path);  // errors name the target
     file.setAttribute("/", "format", std::string(checkpointFormat));
     file.setAttribute("/", "formatVersion", std::int64_t{checkpointFormatVersion});
 

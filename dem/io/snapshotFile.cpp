@@ -37,7 +37,7 @@ void writeSnapshot(const std::string& path, const Snapshot& s, const RunConfig& 
     throw std::invalid_argument(path + ": snapshot arrays differ in length, nothing written");
   }
   writeAtomically(path, [&](const std::string& temporary) {
-    Hdf5File file(temporary, Hdf5File::Mode::create);
+    Hdf5File file(temporary, Hdf5File::Mode::create, path);  // errors name the target
     file.setAttribute("/", "format", std::string(snapshotFormat));
     file.setAttribute("/", "formatVersion", std::int64_t{snapshotFormatVersion});
     file.setAttribute("/", "time", s.time);

@@ -5,8 +5,16 @@
 
 #include "tests/dem/test_io_folder.hpp"
 
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <csignal>
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <random>
 
 #include "common/hdf5File.hpp"
@@ -164,5 +172,53 @@ TEST(ParticleColumns, CheckpointAndSnapshotHoldTheirDocumentedDatasets) {
   const Snapshot back = readSnapshot(snapshotPath);
   EXPECT_EQ(back.position, state.particles.position);
   EXPECT_TRUE(back.inertia.empty() && back.force.empty() && back.torque.empty());
+  fs::remove_all(folder);
+}
+
+// A full disk while a checkpoint is written (issue 17, item 3): the write fails with a
+// message naming the checkpoint, the process exits cleanly (no SIGSEGV in HDF5's
+// shutdown at exit, which a failed H5Fclose used to cause), the previous checkpoint
+// still loads and no temporary is left. The full disk is a file-size limit
+// (RLIMIT_FSIZE) in a forked child with SIGXFSZ ignored: writes beyond it fail with
+// EFBIG, as they would with ENOSPC, and no root or special file system is needed.
+TEST(CheckpointFile, FullDiskExitsCleanlyAndKeepsThePreviousCheckpoint) {
+  const fs::path folder = freshFolder("fulldisk");
+  const std::string path = (folder / "checkpoint.h5").string();
+  const RheometerState previous = randomState(50, 20);
+  io::writeCheckpoint(path, previous, RunConfig{});
+  const std::string messageFile = (folder / "message.txt").string();
+
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    std::signal(SIGXFSZ, SIG_IGN);
+    const rlimit limit{64 * 1024, 64 * 1024};
+    ::setrlimit(RLIMIT_FSIZE, &limit);
+    int code = 0;
+    try {
+      io::writeCheckpoint(path, randomState(4000, 4000), RunConfig{});
+    } catch (const std::exception& error) {
+      std::ofstream(messageFile) << error.what();
+      code = 3;
+    }
+    std::exit(code);  // runs the exit handlers, where HDF5's shutdown used to crash
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  ASSERT_FALSE(WIFSIGNALED(status)) << "killed by signal " << WTERMSIG(status);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 3) << "the write did not fail";
+  std::ifstream in(messageFile);
+  const std::string message((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(message.find(path + ": "), std::string::npos) << message;
+  EXPECT_NE(message.find("disk full?"), std::string::npos) << message;
+
+  const io::Checkpoint survivor = io::readCheckpoint(path);
+  EXPECT_EQ(survivor.state.particles.id, previous.particles.id);
+  EXPECT_EQ(survivor.state.particles.position, previous.particles.position);
+  for (const auto& entry : fs::directory_iterator(folder)) {
+    EXPECT_EQ(entry.path().filename().string().find(".checkpoint.h5.partial"), std::string::npos)
+        << "left behind: " << entry.path();
+  }
   fs::remove_all(folder);
 }
