@@ -8,5 +8,5 @@ add_library(wetgran_common STATIC
   hdf5File.cpp
   version.cpp)
 target_include_directories(wetgran_common PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(wetgran_common PUBLIC Eigen3::Eigen PRIVATE hdf5::hdf5)
+target_link_libraries(wetgran_common PUBLIC Eigen3::Eigen PRIVATE hdf5::hdf5 ZLIB::ZLIB)
 target_compile_definitions(wetgran_common PRIVATE WETGRAN_VERSION_STRING="${WETGRAN_VERSION_STRING}")

@@ -1,8 +1,13 @@
+// Over 400 lines for one reason: the whole layer over the HDF5 C API (handles, datasets,
+// attributes, and the integrity checksums of issue 17) shares one private handle class
+// and one error path; split, each part would need both.
 #include "common/hdf5File.hpp"
 
 #include <hdf5.h>
+#include <zlib.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <functional>
@@ -68,6 +73,24 @@ class Handle {
   hid_t id_;
 };
 
+// The integrity attributes (enableChecksums): the root names the kind, each dataset
+// carries its own value.
+constexpr const char* checksumKind = "checksum";
+constexpr const char* checksumName = "crc32";
+
+std::uint32_t crc32Of(const void* data, std::size_t bytes) {
+  const uLong start = crc32_z(0L, Z_NULL, 0);
+  return bytes == 0 ? static_cast<std::uint32_t>(start)
+                    : static_cast<std::uint32_t>(
+                          crc32_z(start, static_cast<const Bytef*>(data), bytes));
+}
+
+std::string hex(std::uint32_t value) {
+  char text[16];
+  std::snprintf(text, sizeof text, "0x%08x", static_cast<unsigned>(value));
+  return text;
+}
+
 hid_t variableLengthString() {
   hid_t type = H5Tcopy(H5T_C_S1);
   H5Tset_size(type, H5T_VARIABLE);
@@ -95,6 +118,11 @@ Hdf5File::Hdf5File(const std::string& path, Mode mode, const std::string& shownP
   if (H5Fis_hdf5(path.c_str()) <= 0) fail("not an HDF5 file (empty, truncated or of another format)");
   file_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   if (file_ < 0) fail("cannot open the HDF5 file (truncated or corrupt)");
+  checksummed_ = hasAttribute("/", checksumKind);
+  if (checksummed_ && textAttribute("/", checksumKind) != checksumName) {
+    fail("root attribute 'checksum' is '" + textAttribute("/", checksumKind) +
+         "'; this program verifies '" + checksumName + "' only");
+  }
 }
 
 Hdf5File::~Hdf5File() {
@@ -114,6 +142,59 @@ void Hdf5File::close() {
 
 void Hdf5File::fail(const std::string& what) const {
   throw std::runtime_error(shownPath_ + ": " + what);
+}
+
+void Hdf5File::enableChecksums() {
+  setAttribute("/", checksumKind, std::string(checksumName));
+  checksummed_ = true;
+}
+
+void Hdf5File::storeChecksum(std::int64_t dataset, const void* data, std::size_t bytes) {
+  if (!checksummed_) return;
+  const std::uint32_t crc = crc32Of(data, bytes);
+  Handle space(H5Screate(H5S_SCALAR));
+  Handle attr(H5Acreate2(dataset, checksumName, H5T_STD_U32LE, space.get(), H5P_DEFAULT, H5P_DEFAULT));
+  if (!attr.valid() || H5Awrite(attr.get(), H5T_NATIVE_UINT32, &crc) < 0) {
+    fail("cannot write the checksum of a dataset (disk full?)");
+  }
+}
+
+// `memoryType` < 0: `data` are the stored bytes themselves (text). Otherwise, if the
+// values were converted on reading (another type asked for than stored), the stored
+// values are read again as they are, so the sum is always over what the file holds.
+void Hdf5File::verifyChecksum(std::int64_t dataset, const std::string& name, std::int64_t memoryType,
+                              const void* data, std::size_t bytes) const {
+  if (!checksummed_) return;
+  if (H5Aexists(dataset, checksumName) <= 0) {
+    fail("dataset '" + name + "' has no checksum (attribute '" + checksumName +
+         "') though the file carries them: the file is damaged");
+  }
+  std::uint32_t stored = 0;
+  Handle attr(H5Aopen(dataset, checksumName, H5P_DEFAULT));
+  if (!attr.valid() || H5Aread(attr.get(), H5T_NATIVE_UINT32, &stored) < 0) {
+    fail("cannot read the checksum of dataset '" + name + "': the file is damaged");
+  }
+  std::vector<unsigned char> asStored;
+  if (memoryType >= 0) {
+    Handle fileType(H5Dget_type(dataset));
+    if (H5Tequal(fileType.get(), memoryType) <= 0) {
+      Handle native(H5Tget_native_type(fileType.get(), H5T_DIR_ASCEND));
+      Handle space(H5Dget_space(dataset));
+      asStored.resize(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space.get())) *
+                      H5Tget_size(native.get()));
+      if (!asStored.empty() &&
+          H5Dread(dataset, native.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, asStored.data()) < 0) {
+        fail("cannot read dataset '" + name + "' (truncated or corrupt file)");
+      }
+      data = asStored.data();
+      bytes = asStored.size();
+    }
+  }
+  const std::uint32_t computed = crc32Of(data, bytes);
+  if (computed != stored) {
+    fail("dataset '" + name + "' fails its checksum (CRC-32 stored " + hex(stored) + ", computed " +
+         hex(computed) + "): the file is damaged");
+  }
 }
 
 void Hdf5File::createGroup(const std::string& group) {
@@ -153,6 +234,7 @@ void Hdf5File::writeRaw(const std::string& name, std::int64_t fileType, std::int
       H5Dwrite(set.get(), memoryType, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0) {
     fail("cannot write dataset '" + name + "' (" + writeFailureReason(errno) + ")");
   }
+  storeChecksum(set.get(), data, rows * columns * H5Tget_size(memoryType));
 }
 
 void Hdf5File::write(const std::string& name, const std::vector<double>& v) {
@@ -188,6 +270,7 @@ void Hdf5File::writeText(const std::string& name, const std::string& text) {
   if (!set.valid() || H5Dwrite(set.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, &pointer) < 0) {
     fail("cannot write text dataset '" + name + "'");
   }
+  storeChecksum(set.get(), text.data(), text.size());
 }
 
 std::size_t Hdf5File::readRaw(const std::string& name, std::int64_t type, std::size_t columns,
@@ -210,6 +293,7 @@ std::size_t Hdf5File::readRaw(const std::string& name, std::int64_t type, std::s
   if (rows > 0 && H5Dread(set.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data()) < 0) {
     fail("cannot read dataset '" + name + "' (truncated or corrupt file)");
   }
+  verifyChecksum(set.get(), name, type, bytes.data(), bytes.size());
   return rows;
 }
 
@@ -272,10 +356,12 @@ std::string Hdf5File::readText(const std::string& name) const {
   if (!exists(name)) fail("dataset '" + name + "' is missing");
   Handle set(H5Dopen2(file_, name.c_str(), H5P_DEFAULT));
   Handle type(H5Dget_type(set.get()));
-  return readString(
+  std::string text = readString(
       type.get(),
       [&](hid_t mem, void* buf) { return H5Dread(set.get(), mem, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf); },
       [&] { fail("cannot read text dataset '" + name + "'"); });
+  verifyChecksum(set.get(), name, -1, text.data(), text.size());
+  return text;
 }
 
 namespace {

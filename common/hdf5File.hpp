@@ -35,6 +35,15 @@ class Hdf5File {
   // Flushes and closes now (the destructor also closes, but cannot report errors).
   void close();
 
+  // Integrity (issue 17, item 2). After enableChecksums() every dataset written gets
+  // an attribute `crc32` (uint32: zlib's CRC-32 of its stored bytes, little-endian
+  // rows x columns, or of a text dataset's UTF-8 bytes) and the root an attribute
+  // `checksum` = "crc32". Reading a file whose root says so verifies every dataset
+  // read and throws "<file>: dataset 'NAME' fails its checksum ... (damaged)", or
+  // "... has no checksum" if one lost its attribute. hasChecksums(): the root says so.
+  void enableChecksums();
+  bool hasChecksums() const { return checksummed_; }
+
   void createGroup(const std::string& group);
   bool exists(const std::string& object) const;
   bool hasAttribute(const std::string& object, const std::string& name) const;
@@ -80,9 +89,13 @@ class Hdf5File {
   void writeAttribute(const std::string& object, const std::string& name, std::int64_t fileType,
                       std::int64_t memoryType, const void* value);
   [[noreturn]] void fail(const std::string& what) const;
+  void storeChecksum(std::int64_t dataset, const void* data, std::size_t bytes);
+  void verifyChecksum(std::int64_t dataset, const std::string& name, std::int64_t memoryType,
+                      const void* data, std::size_t bytes) const;
 
   std::string shownPath_;
   std::int64_t file_ = -1;  // hid_t
+  bool checksummed_ = false;
 };
 
 }  // namespace wetgran::common

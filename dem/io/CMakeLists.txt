@@ -4,4 +4,5 @@ target_sources(wetgran_dem PRIVATE
   checkpointFile.cpp
   particleColumns.cpp
   particleSeries.cpp
-  snapshotFile.cpp)
+  snapshotFile.cpp
+  stateChecks.cpp)

@@ -6,6 +6,8 @@
 #include "dem/io/particleColumns.hpp"
 #include "common/atomicWrite.hpp"
 #include "common/hdf5File.hpp"
+#include "dem/config/configReader.hpp"
+#include "dem/io/stateChecks.hpp"
 
 namespace wetgran::dem::io {
 
@@ -30,12 +32,43 @@ std::vector<T> readColumn(const Hdf5File& file, const std::string& name, std::si
   return values;
 }
 
+// The physical check on load (dem/io/stateChecks): the state must be one a run can
+// continue from, in the cell its own configuration describes.
+void checkState(const std::string& path, const Checkpoint& c) {
+  const RheometerState& s = c.state;
+  requireFinite(path, "/state attribute 'time'", s.time);
+  requireFinite(path, "/state attribute 'phaseStartTime'", s.phaseStartTime);
+  requireFinite(path, "/state attribute 'wallAngle'", s.wallAngle);
+  if (s.step < 0 || s.stepsSinceResort < 0) {
+    throw std::runtime_error(path + ": /state attribute 'step' or 'stepsSinceResort' is negative "
+                             "(damaged or not written by a run)");
+  }
+  checkParticleValues(path, s.particles);
+  const auto& reference = s.neighbourReference;  // positions at the last list rebuild
+  if (!reference.empty() && reference.size() != s.particles.size()) {
+    throw std::runtime_error(path + ": dataset '/state/neighbourReference' has " +
+                             std::to_string(reference.size()) + " rows, expected " +
+                             std::to_string(s.particles.size()) + " (corrupt checkpoint)");
+  }
+  for (std::size_t k = 0; k < reference.size(); ++k) {
+    requireFinite(path, "dataset '/state/neighbourReference', row " + std::to_string(k),
+                  reference[k].x() + reference[k].y() + reference[k].z());
+  }
+  checkHistories(path, s.histories, s.particles);
+  // An empty text only comes from programs that write files themselves (never `run`,
+  // and `resume` refuses it); without a cell there is no cell to check against.
+  if (!c.configText.empty()) {
+    checkInsideCell(path, s.particles, configFromText(c.configText, path + ":/metadata/config"));
+  }
+}
+
 }  // namespace
 
 void writeCheckpoint(const std::string& path, const RheometerState& state, const RunConfig& config) {
   const Particles& p = state.particles;
   writeAtomically(path, [&](const std::string& temporary) {
     Hdf5File file(temporary, Hdf5File::Mode::create, path);  // errors name the target
+    file.enableChecksums();
     file.setAttribute("/", "format", std::string(checkpointFormat));
     file.setAttribute("/", "formatVersion", std::int64_t{checkpointFormatVersion});
 
@@ -122,6 +155,8 @@ Checkpoint readCheckpoint(const std::string& path) {
   for (std::size_t k = 0; k < m; ++k) {
     s.histories[k] = PairHistory{idLow[k], idHigh[k], tangential[k], rolling[k], torsion[k], bridge[k] != 0};
   }
+  if (!file.hasChecksums()) warnUnverified(path, "checkpoint");
+  checkState(path, c);
   return c;
 }
 

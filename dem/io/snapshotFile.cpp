@@ -7,6 +7,8 @@
 #include "dem/io/particleColumns.hpp"
 #include "common/atomicWrite.hpp"
 #include "common/hdf5File.hpp"
+#include "dem/config/configReader.hpp"
+#include "dem/io/stateChecks.hpp"
 
 namespace wetgran::dem::io {
 
@@ -38,6 +40,7 @@ void writeSnapshot(const std::string& path, const Snapshot& s, const RunConfig& 
   }
   writeAtomically(path, [&](const std::string& temporary) {
     Hdf5File file(temporary, Hdf5File::Mode::create, path);  // errors name the target
+    file.enableChecksums();
     file.setAttribute("/", "format", std::string(snapshotFormat));
     file.setAttribute("/", "formatVersion", std::int64_t{snapshotFormatVersion});
     file.setAttribute("/", "time", s.time);
@@ -118,6 +121,17 @@ Snapshot readSnapshot(const std::string& path) {
     s.contacts[k] = ContactRecord{i[k], j[k], force[k], capillary[k], branchI[k], branchJ[k],
                                   overlap[k]};
   }
+  // The physical check on load (dem/io/stateChecks), in the cell of the run that wrote it.
+  if (!file.hasChecksums()) warnUnverified(path, "snapshot");
+  requireFinite(path, "root attribute 'time'", s.time);
+  requireFinite(path, "root attribute 'shearTime'", s.shearTime);
+  requireFinite(path, "root attribute 'angularVelocity'", s.wallAngularVelocity);
+  checkParticleValues(path, s);
+  checkContacts(path, s.contacts);
+  // An empty configuration text (only programs that write snapshots themselves, never
+  // `run`) names no cell to check against.
+  const std::string configText = file.readText("/metadata/config");
+  if (!configText.empty()) checkInsideCell(path, s, configFromText(configText, path + ":/metadata/config"));
   return s;
 }
 

@@ -90,3 +90,29 @@ TEST(Hdf5File, ErrorsNameTheShownFileAndTheDataset) {
   EXPECT_THROW(Hdf5File(scratch("none.h5").string(), Hdf5File::Mode::read), std::runtime_error);
   fs::remove(scratch("text.h5"));
 }
+
+// Checksums (issue 17, item 2): a file that carries them is verified on every read,
+// also when HDF5 converts the stored type on reading; one without them reads as before.
+TEST(Hdf5File, ChecksummedDatasetsVerifyAndOldFilesStillRead) {
+  const std::string summed = scratch("summed.h5").string();
+  const std::string plain = scratch("plain.h5").string();
+  for (const std::string& path : {summed, plain}) {
+    Hdf5File f(path, Hdf5File::Mode::create);
+    if (path == summed) f.enableChecksums();
+    f.write("/u32", std::vector<std::uint32_t>{7, 8, 9});
+    f.write("/empty", std::vector<double>{});
+    f.writeText("/t", "text \xc3\xa9");
+    f.close();
+  }
+  const Hdf5File s(summed, Hdf5File::Mode::read);
+  EXPECT_TRUE(s.hasChecksums());
+  EXPECT_EQ(s.readDoubles("/u32"), (std::vector<double>{7, 8, 9}));  // converted, still verified
+  EXPECT_EQ(s.readUint32("/u32"), (std::vector<std::uint32_t>{7, 8, 9}));
+  EXPECT_TRUE(s.readDoubles("/empty").empty());
+  EXPECT_EQ(s.readText("/t"), "text \xc3\xa9");
+  const Hdf5File p(plain, Hdf5File::Mode::read);
+  EXPECT_FALSE(p.hasChecksums());
+  EXPECT_EQ(p.readUint32("/u32"), (std::vector<std::uint32_t>{7, 8, 9}));
+  fs::remove(summed);
+  fs::remove(plain);
+}

@@ -4,6 +4,7 @@
 wetgran_add_test(test_io_snapshot SOURCES test_io_snapshot.cpp LIBS wetgran_dem)
 wetgran_add_test(test_config SOURCES test_config.cpp LIBS wetgran_dem)
 wetgran_add_test(test_checkpoint SOURCES test_checkpoint.cpp LIBS wetgran_dem)
+wetgran_add_test(test_checkpoint_integrity SOURCES test_checkpoint_integrity.cpp LIBS wetgran_dem)
 wetgran_add_test(test_io_files SOURCES test_io_files.cpp LIBS wetgran_dem)
 wetgran_add_test(test_config_presets SOURCES test_config_presets.cpp LIBS wetgran_dem)
 wetgran_add_test(test_io_schedule SOURCES test_io_schedule.cpp LIBS wetgran_dem_app)

@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
@@ -32,6 +33,12 @@ RheometerState randomState(std::size_t n, std::size_t pairs) {
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   auto vec = [&] { return Vec3(u(rng), u(rng), u(rng)); };
+  // A state readCheckpoint accepts: inside the default cell (r_i = 14.7 mm,
+  // r_o = 110 mm), pairs between particles of the file, sorted (dem/io/stateChecks).
+  auto inCell = [&] {
+    const double r = 0.06 + 0.04 * u(rng), phi = M_PI * u(rng), z = 0.011 + 0.01 * u(rng);
+    return Vec3(r * std::cos(phi), r * std::sin(phi), z);
+  };
   RheometerState s;
   Particles& p = s.particles;
   for (std::size_t k = 0; k < n; ++k) {
@@ -40,7 +47,7 @@ RheometerState randomState(std::size_t n, std::size_t pairs) {
     p.radius.push_back(1e-3 + 1e-5 * u(rng));
     p.mass.push_back(8e-6 + 1e-7 * u(rng));
     p.inertia.push_back(3e-12 + 1e-13 * u(rng));
-    p.position.push_back(vec());
+    p.position.push_back(inCell());
     p.velocity.push_back(vec());
     p.angularVelocity.push_back(vec());
     p.force.push_back(vec());
@@ -49,7 +56,8 @@ RheometerState randomState(std::size_t n, std::size_t pairs) {
   }
   s.stepsSinceResort = 417;
   for (std::size_t k = 0; k < pairs; ++k) {
-    s.histories.push_back(PairHistory{k, k + 7, vec(), vec(), vec(), k % 2 == 0});
+    const std::size_t low = k / 3, high = low + 1 + k % 3;  // (idLow, idHigh) ascending
+    s.histories.push_back(PairHistory{p.id[low % n], p.id[high % n], vec(), vec(), vec(), k % 2 == 0});
   }
   s.phase = Phase::shear;
   s.step = 123456789012;

@@ -4,6 +4,7 @@
 
 #include "tests/dem/test_io_folder.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -21,6 +22,11 @@ Snapshot randomSnapshot(std::size_t n, std::size_t m) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   auto vec = [&] { return Vec3(u(rng), u(rng), u(rng)); };
+  // Inside the default cell (r_i = 14.7 mm, r_o = 110 mm): readSnapshot checks it.
+  auto inCell = [&] {
+    const double r = 0.06 + 0.04 * u(rng), phi = M_PI * u(rng), z = 0.011 + 0.01 * u(rng);
+    return Vec3(r * std::cos(phi), r * std::sin(phi), z);
+  };
   Snapshot s;
   s.time = 1.2345678901234567;
   s.shearTime = 0.1 + 1e-17;
@@ -30,7 +36,7 @@ Snapshot randomSnapshot(std::size_t n, std::size_t m) {
     s.mobility.push_back(static_cast<Mobility>(k % 3));
     s.radius.push_back(1e-3 * (1.0 + 0.1 * u(rng)));
     s.mass.push_back(8.378e-6 * (1.0 + 0.1 * u(rng)));
-    s.position.push_back(vec());
+    s.position.push_back(inCell());
     s.velocity.push_back(vec());
     s.angularVelocity.push_back(vec());
   }
