@@ -7,6 +7,12 @@ namespace wetgran::dem::app {
 
 std::string formatDuration(double seconds) {
   if (!std::isfinite(seconds) || seconds < 0) return "?";
+  // Beyond about 30 years hours are no longer readable (and lround would overflow).
+  if (seconds >= 1e9) {
+    char big[32];
+    std::snprintf(big, sizeof big, "%.3gs", seconds);
+    return big;
+  }
   const long total = std::lround(seconds);
   char buffer[32];
   if (total >= 3600) {

@@ -38,32 +38,49 @@ void clearRunFolder(const RunFolder& folder) {
   fs::remove_all(folder.snapshots());
 }
 
-// An empty run folder at `folderPath`: refuses one that holds a run unless `overwrite`.
-RunFolder prepareFolder(const std::string& folderPath, bool overwrite) {
-  const RunFolder folder{fs::path(folderPath)};
-  if (fs::exists(folder.config()) || fs::exists(folder.checkpoint())) {
-    if (!overwrite) {
-      throw std::runtime_error(folderPath + " already holds a run (" + folder.config().string() +
-                               "). Continue it with `wetgran-dem resume " + folderPath +
-                               "`, choose another --out, or pass --overwrite to start afresh.");
-    }
-    clearRunFolder(folder);
-  }
-  fs::create_directories(folder.root);
-  return folder;
+// Refuses a folder that holds a run unless `overwrite`; changes nothing.
+void refuseHeldFolder(const RunFolder& folder, bool overwrite) {
+  if (overwrite || !(fs::exists(folder.config()) || fs::exists(folder.checkpoint()))) return;
+  const std::string path = folder.root.string();
+  const std::string how = fs::exists(folder.checkpoint())
+                              ? "Continue it with `wetgran-dem resume " + path + "`, choose"
+                              : "It has no checkpoint to resume from: choose";
+  throw std::runtime_error(path + " already holds a run (" + folder.config().string() + "). " + how +
+                           " another --out, or pass --overwrite to start afresh.");
+}
+
+// Undoes a start that failed before its loop ran: the files it wrote and, if it made
+// it, the folder (only when empty), so that the same command can be given again.
+void undoStart(const RunFolder& folder, bool folderExisted) {
+  std::error_code ignored;
+  clearRunFolder(folder);
+  if (!folderExisted && fs::is_empty(folder.root, ignored)) fs::remove(folder.root, ignored);
 }
 
 }  // namespace
 
 RunOutcome startRun(RunConfig config, const std::string& folderPath, const DriverOptions& options) {
-  const RunFolder folder = prepareFolder(folderPath, options.overwrite);
+  const RunFolder folder{fs::path(folderPath)};
+  refuseHeldFolder(folder, options.overwrite);
   useThreads(config);
   // The text of config.toml and of every output's metadata records the thread count
   // used; it is written from the values, which it reads back to (what resume reads).
   config = withResolvedText(config);
-  common::writeTextAtomically(folder.config().string(), config.sourceText);
-  RunLoop loop(config, folder, options, std::make_unique<SplitBottomRheometer>(config));
-  return loop.run();
+  // Build the cell before touching the folder: a start that fails here (no particles
+  // fit, no memory) leaves the folder, and an old run in it, as they were.
+  auto sim = std::make_unique<SplitBottomRheometer>(config);
+  const bool existed = fs::exists(folder.root);
+  std::unique_ptr<RunLoop> loop;
+  try {
+    if (options.overwrite) clearRunFolder(folder);
+    fs::create_directories(folder.root);
+    common::writeTextAtomically(folder.config().string(), config.sourceText);
+    loop = std::make_unique<RunLoop>(config, folder, options, std::move(sim));
+  } catch (...) {
+    undoStart(folder, existed);
+    throw;
+  }
+  return loop->run();
 }
 
 RunOutcome resumeRun(const std::string& folderPath, const DriverOptions& options) {

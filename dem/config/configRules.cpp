@@ -1,5 +1,6 @@
 #include "dem/config/configRules.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -65,6 +66,23 @@ class Rules {
 
 double millimetres(double metres) { return metres * 1e3; }
 
+// A run's step counter is an int64 and its time step * step a double: the whole protocol
+// (a bound on the fill, the settling and the shear) must take at most maxStepCount steps,
+// which also keeps every printed step count and ETA finite.
+constexpr double maxStepCount = 1e15;
+
+void stepCountRule(Rules& r, double timeStep) {
+  const RunConfig& c = r.c;
+  // The fill lasts a free fall from its top, at most the grid height (1.25 fill heights).
+  const double fill = std::sqrt(2.0 * cg::gridHeightFactor * c.cell.fillHeight / 9.81);
+  const double steps = (fill + c.protocol.maxSettleTime + c.protocol.shearDuration) / timeStep;
+  r.require(steps <= maxStepCount, "protocol.time_step_s",
+            r.shown("protocol.time_step_s") + " is too small: the fill, " +
+                r.shown("protocol.max_settle_time_s") + " and " + r.shown("protocol.shear_duration_s") +
+                " would take " + number(steps) + " steps, more than the " + number(maxStepCount) +
+                " a run can count. Use 0 for the default t_c/50");
+}
+
 // The time step the engine will use (protocol.time_step_s, or t_c/50 for 0), or 0 if
 // the contact law cannot give one (then a violation says why).
 double timeStepRule(Rules& r) {
@@ -84,6 +102,7 @@ double timeStepRule(Rules& r) {
   }
   const double requested = c.protocol.timeStep;
   if (requested == 0.0) return tc / 50.0;
+  stepCountRule(r, requested);
   r.require(requested <= tc / 10.0, "protocol.time_step_s",
             r.shown("protocol.time_step_s") + " must be at most t_c/10 = " + number(tc / 10.0) +
                 " s, where t_c = " + number(tc) + " s is the contact duration of two of the "
@@ -179,7 +198,13 @@ void shearRules(Rules& r) {
   }
 }
 
-// The (r, z) cells of the time average fit the gap and the grid height.
+// The (r, z) grid of the time average holds at most maxGridCells cells: each has a
+// dozen accumulated fields per sample (dem/coarse_graining/cellSums), and a finer grid
+// than that cannot be filled by a run's particles anyway.
+constexpr double maxGridCells = 1e6;
+
+// The (r, z) cells of the time average fit the gap and the grid height, and there are
+// not too many of them (cells as cg::CylindricalGrid::fromConfig rounds them).
 void averagingGridRules(Rules& r) {
   const RunConfig& c = r.c;
   const double gap = c.cell.outerRadius - c.cell.innerRadius;
@@ -192,6 +217,15 @@ void averagingGridRules(Rules& r) {
             r.shown("averaging.vertical_cell_size_mm") + " must be at most the grid height " +
                 number(millimetres(height)) + " mm (" + number(cg::gridHeightFactor) + " x " +
                 r.shown("cell.fill_height_mm") + ")");
+  if (!(gap > 0.0) || c.averaging.radialCellSize > gap || c.averaging.verticalCellSize > height) return;
+  const double cells = std::max(1.0, std::round(gap / c.averaging.radialCellSize)) *
+                       std::max(1.0, std::ceil(height / c.averaging.verticalCellSize - 1e-9));
+  r.require(cells <= maxGridCells, "averaging.radial_cell_size_mm",
+            r.shown("averaging.radial_cell_size_mm") + " and " + r.shown("averaging.vertical_cell_size_mm") +
+                " give " + number(cells) + " (r, z) cells over the gap " + number(millimetres(gap)) +
+                " mm and the grid height " + number(millimetres(height)) + " mm; at most " +
+                number(maxGridCells) + " are allowed: choose larger cells (a particle diameter, " +
+                r.shown("material.diameter_mm") + ", is a usual size)");
 }
 
 // Outputs fall on whole time steps: an interval under one step cannot be kept.

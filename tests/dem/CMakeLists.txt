@@ -21,3 +21,8 @@ wetgran_add_test(test_periodic SOURCES test_periodic.cpp LIBS wetgran_dem)
 wetgran_add_test(test_pair_kernel SOURCES test_pairKernel.cpp LIBS wetgran_dem)
 wetgran_add_test(test_determinism SOURCES test_determinism.cpp LIBS wetgran_dem)
 wetgran_add_test(test_geometry SOURCES test_geometry.cpp LIBS wetgran_dem)
+
+# check and run agree, a failed start leaves nothing (issue 17 item 6): the real command
+wetgran_add_test(test_check_run SOURCES test_check_run.cpp LIBS wetgran_dem_app)
+add_dependencies(test_check_run wetgran-dem)
+target_compile_definitions(test_check_run PRIVATE WETGRAN_DEM_EXE="$<TARGET_FILE:wetgran-dem>")
