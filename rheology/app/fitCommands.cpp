@@ -22,8 +22,36 @@
 #include "rheology/readers/syntheticFlowCurve.hpp"
 #include "rheology/writers/flowRuleJson.hpp"
 #include "rheology/writers/openFoamDictionary.hpp"
+#include "rheology/writers/report.hpp"
 
 namespace wetgran::rheology::app {
+
+namespace {
+
+// --clamp-cohesion: a fitted c < 0 (a short run's noise, a dry material) is written as
+// c = 0, with a warning; the other coefficients stay those of the fit with c free.
+void clampCohesion(MuICoeffs& coeffs, bool allowed, std::vector<std::string>& warnings) {
+  if (!allowed || !(coeffs.c < 0.0)) return;
+  warnings.push_back("fitted c = " + shortNumber(coeffs.c) + " Pa < 0 written as c = 0 (--clamp-cohesion); "
+                     "--fix-cohesion 0 refits the other coefficients with c = 0");
+  coeffs.c = 0.0;
+}
+
+// Writes no rule the OpenFOAM model refuses at start-up (foam_solver/viscosityModels):
+// throws naming `file`, each refused coefficient and the fit (printed, so not lost).
+template <class Coeffs>
+void requireModelAccepts(const Coeffs& coeffs, const std::string& file, const FitResult* fit) {
+  const std::vector<std::string> refusals = modelRefusals(coeffs);
+  if (refusals.empty()) return;
+  std::string message = file + " not written: the OpenFOAM model would refuse it:";
+  for (const std::string& r : refusals) message += "\n  " + r;
+  if (fit) message += "\nthe fit was:\n" + fitMarkdown(*fit);
+  message += "\nfit more cells (a longer run, more runs, a wider I range) or fix a coefficient "
+             "(--fix-cohesion 0; --clamp-cohesion writes a negative c as 0)";
+  throw std::runtime_error(message);
+}
+
+}  // namespace
 
 void runMuI(const CommonOptions& o, const MuIOptions& m) {
   const Inputs in = load(o);
@@ -35,7 +63,10 @@ void runMuI(const CommonOptions& o, const MuIOptions& m) {
   }
   opt.residual = m.residual == "mu" ? MuIResidual::kFrictionCoefficient : MuIResidual::kShearStress;
   const FitResult fit = fitMuI(in.points.I, in.points.p, in.points.tau, opt);
-  const MuICoeffs coeffs = muICoeffs(o, in, fit.value("muS"), fit.value("mu2"), fit.value("I0"), fit.value("c"), &fit);
+  MuICoeffs coeffs = muICoeffs(o, in, fit.value("muS"), fit.value("mu2"), fit.value("I0"), fit.value("c"), &fit);
+  std::vector<std::string> warnings;
+  clampCohesion(coeffs, m.clampCohesion, warnings);
+  requireModelAccepts(coeffs, (o.output / "flowRule").string(), &fit);
   common::writeTextAtomically(o.output / "flowRule", flowRuleDictionary(coeffs, std::nullopt, provenance(o, in)), common::MissingFolder::create);
   nlohmann::json j = document(o, in);
   j["fits"].push_back(fitToJson(fit));
@@ -49,6 +80,7 @@ void runMuI(const CommonOptions& o, const MuIOptions& m) {
              {"tau_p.svg", plotShearStressOverPressure(in.points, {})},
              {"eta_I.svg", plotViscosityOverInertialNumber(in.points, {}, &fit, "local viscosity (cf. paper Figs. 11-12)")}};
   r.outputs = {"flowRule"};
+  r.warnings = warnings;
   finish(o, in, r, j, "flowRule.json");
 }
 
@@ -65,7 +97,9 @@ void runFriction(const CommonOptions& o, const FrictionOptions& f) {
   // |tau| = mu_m p + c is mu(I) with muS = mu2 = mu_m (I0 then plays no part), so the
   // muI model runs it unchanged; written only where d_P and rho_P are known.
   if (in.diameter && in.density) {
-    const MuICoeffs coeffs = muICoeffs(o, in, fit.value("muM"), fit.value("muM"), 1.0, fit.value("c"), nullptr);
+    MuICoeffs coeffs = muICoeffs(o, in, fit.value("muM"), fit.value("muM"), 1.0, fit.value("c"), nullptr);
+    clampCohesion(coeffs, f.clampCohesion, r.warnings);
+    requireModelAccepts(coeffs, (o.output / "flowRule").string(), &fit);
     std::string text = provenance(o, in) +
                        "\nconstant friction |tau| = muM p + c written as mu(I) with muS = mu2 = muM "
                        "(I0 has no effect); muM = " + std::to_string(fit.value("muM")) + " +- " +
@@ -121,6 +155,8 @@ void runPowerLaw(const CommonOptions& o, const PowerLawOptions& pl) {
       coeffs.gammaDotRef = pl.reference;
       coeffs.fit = &rate;
     }
+    requireModelAccepts(coeffs, (o.output / (groups == 1 ? "flowRule" : "flowRule_pe" + levelName(in.levels[g].pe))).string(),
+                        coeffs.fit);
     const std::string name = groups == 1 ? "flowRule" : "flowRule_pe" + levelName(in.levels[g].pe);
     common::writeTextAtomically(o.output / name, flowRuleDictionary(std::nullopt, coeffs, provenance(o, in) +
                                                                 (rate.note.empty() ? "" : "\n" + rate.note)), common::MissingFolder::create);

@@ -29,10 +29,12 @@ struct CommonOptions {
 
 struct MuIOptions {
   std::optional<double> fixedCohesion;
+  bool clampCohesion = false;  // write a fitted c < 0 as 0 (with a warning) instead of failing
   std::string residual = "mu";  // "mu" or "tau"
 };
 struct FrictionOptions {
   std::optional<double> fixedCohesion;
+  bool clampCohesion = false;  // as MuIOptions::clampCohesion
 };
 struct PowerLawOptions {
   double reference = 1.0;  // gammaDotRef [1/s]

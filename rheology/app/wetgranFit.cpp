@@ -76,12 +76,15 @@ int main(int argc, char** argv) {
   auto* cMuI = app.add_subcommand("muI", "|tau| = mu(I) p + c (Jop et al. 2006) from DEM cells -> flowRule muICoeffs");
   addCommon(cMuI, common);
   cMuI->add_option("--fix-cohesion", muI.fixedCohesion, "fix c [Pa] (0 for dry material) instead of fitting it");
+  const char* clampHelp = "write a fitted c < 0 as c = 0 (with a warning) instead of failing: the muI model refuses c < 0";
+  cMuI->add_flag("--clamp-cohesion", muI.clampCohesion, clampHelp);
   cMuI->add_option("--residual", muI.residual, "least squares in 'mu' (|tau|/p) or 'tau' (|tau|)")
       ->capture_default_str()->check(CLI::IsMember({"mu", "tau"}));
 
   auto* cFriction = app.add_subcommand("friction", "|tau| = mu_m p + c (paper Fig. 10) from DEM cells");
   addCommon(cFriction, common);
   cFriction->add_option("--fix-cohesion", friction.fixedCohesion, "fix c [Pa] (0 for dry material)");
+  cFriction->add_flag("--clamp-cohesion", friction.clampCohesion, clampHelp);
 
   auto* cPower = app.add_subcommand("powerlaw", "eta = K gammadot^-alpha per p_e level (paper Eq. 2) and eta ~ I^-alpha");
   addCommon(cPower, common);

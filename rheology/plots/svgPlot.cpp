@@ -112,14 +112,32 @@ std::string tickLabel(const Axis& a, double v, double x, double y, const char* a
 SvgPlot::SvgPlot(std::string title, std::string xLabel, std::string yLabel, bool logX, bool logY)
     : title_(std::move(title)), xLabel_(std::move(xLabel)), yLabel_(std::move(yLabel)), logX_(logX), logY_(logY) {}
 
+namespace {
+// Every k-th element, k = ceil(n / maxPlotPointsPerSeries), and always the last one (a
+// curve keeps its end); `v` unchanged when short enough or empty.
+std::vector<double> everyKth(const std::vector<double>& v, std::size_t k) {
+  if (k <= 1 || v.empty()) return v;
+  std::vector<double> out;
+  for (std::size_t i = 0; i < v.size(); i += k) out.push_back(v[i]);
+  if ((v.size() - 1) % k != 0) out.push_back(v.back());
+  return out;
+}
+std::size_t strideFor(std::size_t n) { return (n + maxPlotPointsPerSeries - 1) / maxPlotPointsPerSeries; }
+}  // namespace
+
 void SvgPlot::addPoints(const std::vector<double>& x, const std::vector<double>& y, const std::string& label,
                         int style, const std::vector<double>& sizes) {
-  series_.push_back({x, y, sizes, label, style, false, false});
+  // A million cells would be hundreds of MB of SVG: a regular subset, said in the legend.
+  const std::size_t k = strideFor(x.size());
+  const std::string shown = k <= 1 ? label
+                                   : label + " (1 in " + std::to_string(k) + " of " + std::to_string(x.size()) + " shown)";
+  series_.push_back({everyKth(x, k), everyKth(y, k), everyKth(sizes, k), shown, style, false, false});
 }
 
 void SvgPlot::addCurve(const std::vector<double>& x, const std::vector<double>& y, const std::string& label,
                        int style, bool dashed) {
-  series_.push_back({x, y, {}, label, style, true, dashed});
+  const std::size_t k = strideFor(x.size());
+  series_.push_back({everyKth(x, k), everyKth(y, k), {}, label, style, true, dashed});
 }
 
 std::string SvgPlot::render(int width, int height) const {

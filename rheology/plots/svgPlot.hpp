@@ -2,10 +2,15 @@
 // A small SVG writer for the report's scatter plots with fitted curves on linear or
 // logarithmic axes (why not gnuplot: docs/own-code.md). Output is plain SVG 1.1 that
 // browsers and Markdown viewers show inline; no fonts or scripts needed.
+#include <cstddef>
 #include <string>
 #include <vector>
 
 namespace wetgran::rheology {
+
+// At most this many markers (or curve vertices) per series, plus a curve's last one: a
+// longer series is drawn as every k-th point, and the legend says so (docs/rheology.md).
+inline constexpr std::size_t maxPlotPointsPerSeries = 2000;
 
 class SvgPlot {
  public:

@@ -1,6 +1,7 @@
 #include "rheology/readers/cellTable.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace wetgran::rheology {
@@ -64,11 +65,58 @@ double CellTable::particleDensity() const {
   return sharedAttribute(*this, &Run::particleDensity, "particleDensity");
 }
 
+namespace {
+std::string shown(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.6g", v);
+  return buffer;
+}
+}  // namespace
+
+std::string unphysicalCell(const CellTable& t, std::size_t i) {
+  // A cell the coarse graining flagged as not finite (an empty cell: NaN eta, I) is
+  // left out by the selection; every other cell must hold values a run can produce.
+  if (t.flags[i] & notFinite) return "";
+  const struct {
+    const char* name;
+    double value;
+    const char* unit;
+    bool magnitude;  // a stress: bounded by maxCellStress
+  } columns[] = {{"gammadot", t.gammadot[i], "1/s", false}, {"tau", t.tau[i], "Pa", true},
+                 {"p", t.p[i], "Pa", true},                 {"eta", t.eta[i], "Pa s", false},
+                 {"I", t.I[i], "", false},                  {"mu", t.mu[i], "", false},
+                 {"count", t.count[i], "", false}};
+  for (const auto& c : columns) {
+    const std::string value = std::string(c.name) + " = " + shown(c.value) + (*c.unit ? " " : "") + c.unit;
+    if (!std::isfinite(c.value)) return value + " is not finite in a cell not flagged 8 (not finite)";
+    // |tau| (Eq. 17), p of a cell with an inertial number (Eq. 18, 20), gammadot (Eq. 16),
+    // eta, I, mu and the particle count are all >= 0.
+    if (c.value < 0.0) return value + " is negative; it is >= 0 in every cell the coarse graining writes";
+    if (c.magnitude && c.value > maxCellStress) {
+      return value + " exceeds " + shown(maxCellStress) + " Pa, beyond the stiffness of any grain";
+    }
+  }
+  return "";
+}
+
+void requirePhysicalCells(const CellTable& t, const std::filesystem::path& file) {
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const std::string why = unphysicalCell(t, i);
+    if (why.empty()) continue;
+    throw std::runtime_error(file.string() + ": cell " + std::to_string(i) + " (data row " +
+                             std::to_string(i + 1) + ", r = " + shown(t.r[i] * 1e3) + " mm, z = " +
+                             shown(t.z[i] * 1e3) + " mm): " + why +
+                             "; the file is damaged or not written by wetgran-dem coarse-grain");
+  }
+}
+
 CellTable readCellTable(const std::filesystem::path& file) {
   if (!std::filesystem::exists(file)) {
     throw std::runtime_error("input file '" + file.string() + "' does not exist");
   }
-  return isHdf5File(file) ? readCellTableHdf5(file) : readCellTableCsv(file);
+  CellTable t = isHdf5File(file) ? readCellTableHdf5(file) : readCellTableCsv(file);
+  requirePhysicalCells(t, file);
+  return t;
 }
 
 }  // namespace wetgran::rheology

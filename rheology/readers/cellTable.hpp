@@ -54,7 +54,18 @@ struct CellTable {
 // The column names of the table, in the order of cells.csv's header.
 const std::vector<std::string>& cellTableColumns();
 
-// Reads one file: HDF5 (by its signature, whatever the extension) or cells.csv.
+// The largest |tau| or p a cell may hold [Pa]: far above the Young's modulus of any
+// grain (glass ~ 7e10 Pa), so only a damaged or foreign file reaches it.
+inline constexpr double maxCellStress = 1e12;
+
+// Why row `i` cannot come from a run (non-finite in a cell not flagged notFinite, a
+// negative value, a stress above maxCellStress), or "" when it can.
+std::string unphysicalCell(const CellTable& t, std::size_t i);
+// Throws naming `file`, the cell (index, row, r, z) and the value, for the first such row.
+void requirePhysicalCells(const CellTable& t, const std::filesystem::path& file);
+
+// Reads one file: HDF5 (by its signature, whatever the extension) or cells.csv, and
+// refuses it if a cell is not physical (requirePhysicalCells).
 CellTable readCellTable(const std::filesystem::path& file);
 CellTable readCellTableHdf5(const std::filesystem::path& file);
 CellTable readCellTableCsv(const std::filesystem::path& file);

@@ -120,4 +120,46 @@ std::string muTableDictionary(const MuTable& t, const std::string& provenance) {
   return s.str();
 }
 
+namespace {
+// Adds "name = value: the MODEL model needs RULE" unless ok (and value finite).
+void need(std::vector<std::string>& out, const char* model, const char* name, double value, bool ok,
+          const char* rule) {
+  if (ok && std::isfinite(value)) return;
+  out.push_back(std::string(name) + " = " + number(value) + ": the " + model + " model needs " + rule +
+                (std::isfinite(value) ? "" : " (a finite number)"));
+}
+}  // namespace
+
+std::vector<std::string> modelRefusals(const MuICoeffs& m) {
+  std::vector<std::string> out;
+  need(out, "muI", "muS", m.muS, m.muS >= 0, "muS >= 0");
+  need(out, "muI", "mu2", m.mu2, m.mu2 >= m.muS, "mu2 >= muS (the friction rises with I)");
+  need(out, "muI", "I0", m.I0, m.I0 > 0, "I0 > 0");
+  need(out, "muI", "c", m.c, m.c >= 0, "c >= 0 [Pa]");
+  need(out, "muI", "dP", m.dP, m.dP > 0, "dP > 0 [m]");
+  need(out, "muI", "rhoP", m.rhoP, m.rhoP > 0, "rhoP > 0 [kg/m3]");
+  if (m.strainRateFactor) {
+    need(out, "muI", "strainRateFactor", *m.strainRateFactor, *m.strainRateFactor > 0, "strainRateFactor > 0");
+  }
+  return out;
+}
+
+std::vector<std::string> modelRefusals(const GranularPowerLawCoeffs& g) {
+  std::vector<std::string> out;
+  need(out, "granularPowerLaw", "K", g.K, g.K > 0, "K > 0 [Pa s]");
+  need(out, "granularPowerLaw", "alpha", g.alpha, true, "alpha");
+  if (g.inI) {
+    need(out, "granularPowerLaw", "IRef", g.IRef, g.IRef > 0, "IRef > 0");
+    need(out, "granularPowerLaw", "dP", g.dP, g.dP > 0, "dP > 0 [m]");
+    need(out, "granularPowerLaw", "rhoP", g.rhoP, g.rhoP > 0, "rhoP > 0 [kg/m3]");
+  } else {
+    need(out, "granularPowerLaw", "gammaDotRef", g.gammaDotRef, g.gammaDotRef > 0, "gammaDotRef > 0 [1/s]");
+  }
+  if (g.strainRateFactor) {
+    need(out, "granularPowerLaw", "strainRateFactor", *g.strainRateFactor, *g.strainRateFactor > 0,
+         "strainRateFactor > 0");
+  }
+  return out;
+}
+
 }  // namespace wetgran::rheology

@@ -5,6 +5,7 @@
 // [kg m s K mol A cd], so a unit mistake fails at start-up of the case.
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "rheology/fits/fitResult.hpp"
 #include "rheology/fits/muTable.hpp"
@@ -33,6 +34,13 @@ struct GranularPowerLawCoeffs {
   double IRef = 1.0, dP = 0.0, rhoP = 0.0;
   std::optional<double> strainRateFactor;  // as in MuICoeffs
 };
+
+// The coefficients the foam_solver models refuse at start-up, one line each ("c = -0.79:
+// the muI model needs c >= 0 [Pa]"); empty when the model accepts them. The same bounds
+// as foam_solver/viscosityModels/muI/muI.C and granularPowerLaw/granularPowerLaw.C
+// (readCoeffs), and finite numbers: wetgran-fit writes no rule a model refuses.
+std::vector<std::string> modelRefusals(const MuICoeffs& muI);
+std::vector<std::string> modelRefusals(const GranularPowerLawCoeffs& powerLaw);
 
 // `provenance`: comment lines (command, inputs, version) put under the header.
 std::string flowRuleDictionary(const std::optional<MuICoeffs>& muI,

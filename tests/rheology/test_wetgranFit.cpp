@@ -71,13 +71,17 @@ TEST(WetgranFit, MuIFromFieldsFile) {
 TEST(WetgranFit, SeveralRunsAndAnUnphysicalCohesion) {
   TempFolder dir;
   fixtures::MuILaw law;
-  law.c = -3.0;  // tension-like offset: the fit finds it, and the command warns
+  law.c = -3.0;  // tension-like offset: the fit finds it; the muI model refuses c < 0
   fixtures::writeCellTableHdf5(dir.path() / "a.h5", fixtures::muICells(law, 300, 0.01, 74));
   fixtures::writeCellTableHdf5(dir.path() / "b.h5", fixtures::muICells(law, 200, 0.01, 75));
   const auto out = dir.path() / "out";
-  const CommandRun r = wetgranFit("muI " + (dir.path() / "a.h5").string() + " " + (dir.path() / "b.h5").string() +
-                                      " --min-strain-rate-fraction 0 -o " + out.string(),
-                                  dir.path() / "log");
+  const std::string args = "muI " + (dir.path() / "a.h5").string() + " " + (dir.path() / "b.h5").string() +
+                           " --min-strain-rate-fraction 0 -o " + out.string();
+  const CommandRun refused = wetgranFit(args, dir.path() / "log");
+  EXPECT_EQ(refused.status, 1) << refused.output;  // issue 17 item 7: no rule the model refuses
+  EXPECT_FALSE(std::filesystem::exists(out / "flowRule"));
+  // --clamp-cohesion writes it with c = 0, and the warnings say why.
+  const CommandRun r = wetgranFit(args + " --clamp-cohesion", dir.path() / "log");
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("500 of 500 cells selected"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("warning: muI: fitted cohesion c"), std::string::npos) << r.output;
