@@ -4,6 +4,7 @@ add_library(wetgran_dem_app STATIC
   capillaryValidationCommand.cpp
   coarseGrainCommand.cpp
   outputSchedule.cpp
+  memoryEstimate.cpp
   progressMeter.cpp
   runDriver.cpp
   runLoop.cpp

@@ -5,7 +5,8 @@
 //   capillary-validation [CONFIG] --out DIR             the paper's Fig. 7 test, as CSV
 //   coarse-grain RUN [--config FILE] [--out FILE]       snapshots -> fields.h5 (off-line)
 //   keys                                                the configuration keys (Markdown)
-// Exit status: 0 done, 1 error, 2 invalid configuration, 130 stopped by Ctrl-C/SIGTERM
+// Exit status: 0 done, 1 error, 2 invalid configuration (or one larger than the memory
+// available, dem/app/memoryEstimate), 130 stopped by Ctrl-C/SIGTERM
 // (a checkpoint was written; `resume` continues).
 #include <CLI/CLI.hpp>
 
@@ -13,6 +14,7 @@
 
 #include "dem/app/capillaryValidationCommand.hpp"
 #include "dem/app/coarseGrainCommand.hpp"
+#include "dem/app/memoryEstimate.hpp"
 #include "dem/app/runDriver.hpp"
 #include "dem/app/stopSignal.hpp"
 #include "dem/experiments/capillaryBridge/capillaryBridgeConfig.hpp"
@@ -87,6 +89,7 @@ int dispatch(const Commands& c, const Arguments& a) {
   }
   if (*c.check) {
     const RunConfig config = loadConfig(a.config);  // the same checks as run
+    app::requireMemoryFor(config);                   // and the same memory estimate
     if (a.print) {
       std::cout << config.sourceText;  // the resolved text, as a run writes it
     } else {

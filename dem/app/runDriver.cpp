@@ -6,6 +6,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "dem/app/memoryEstimate.hpp"
 #include "dem/app/runFolder.hpp"
 #include "dem/app/runLoop.hpp"
 #include "dem/coarse_graining/fieldsFile.hpp"
@@ -66,6 +67,7 @@ RunOutcome startRun(RunConfig config, const std::string& folderPath, const Drive
   // The text of config.toml and of every output's metadata records the thread count
   // used; it is written from the values, which it reads back to (what resume reads).
   config = withResolvedText(config);
+  requireMemoryFor(config);  // before anything is allocated: refused with the estimate
   // Build the cell before touching the folder: a start that fails here (no particles
   // fit, no memory) leaves the folder, and an old run in it, as they were.
   auto sim = std::make_unique<SplitBottomRheometer>(config);
@@ -95,6 +97,7 @@ RunOutcome resumeRun(const std::string& folderPath, const DriverOptions& options
   RunConfig config = configFromText(checkpoint.configText, folder.checkpoint().string() + ":/metadata/config");
   config.sourceFile = folder.config().string();
   useThreads(config);
+  requireMemoryFor(config);
   if (checkpoint.state.phase == Phase::done) {
     std::ostream& out = options.out ? *options.out : std::cout;
     out << folderPath << ": the run is already complete (step " << checkpoint.state.step

@@ -20,6 +20,8 @@ struct DriverOptions {
   bool overwrite = false;            // start afresh in a folder that holds a run
   std::int64_t stopAfterSteps = -1;  // >= 0: stop as if Ctrl-C came after this many steps
                                      // of this session (for tests and benchmarks)
+  double chunkSeconds = 1.0;         // wall time of one chunk of steps, about: how soon a
+                                     // stop request or the checkpoint clock is seen
 };
 
 enum class RunOutcome { finished, stopped };

@@ -17,7 +17,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Chunks of at most this many steps between checks of the stop flag and the clock.
+// Chunks of at most this many steps between checks of the stop flag and the clock;
+// fewer where the steps are slow (RunLoop::chunk). Chunking does not change the
+// trajectory: the experiment advances step by step whatever the chunk.
 constexpr std::int64_t maxChunk = 1000;
 
 const char* phaseName(Phase p) {
@@ -81,7 +83,12 @@ RunOutcome RunLoop::run() {
   while (sim_->phase() != Phase::done) {
     if (stopDue()) return stop();
     const Phase before = sim_->phase();
-    sessionSteps_ += sim_->advance(chunk());
+    const Clock::time_point start = Clock::now();
+    const std::int64_t taken = sim_->advance(chunk());
+    if (taken > 0) {
+      stepSeconds_ = std::chrono::duration<double>(Clock::now() - start).count() / static_cast<double>(taken);
+    }
+    sessionSteps_ += taken;
     afterChunk(before);
   }
   finish();
@@ -105,15 +112,26 @@ RunOutcome RunLoop::stop() {
   return RunOutcome::stopped;
 }
 
-// Steps to the next progress line, output event or requested stop, whichever is first.
-std::int64_t RunLoop::chunk() const {
-  std::int64_t n = std::min(maxChunk, nextProgress_ - sim_->step());
+// Steps to the next progress line, output event or requested stop, whichever is first,
+// and no more than take options_.chunkSeconds at the last chunk's step rate (one step
+// before any is measured, ten times the last chunk at most): a stop request and the
+// checkpoint clock are looked at within about that wall time, however large the system.
+std::int64_t RunLoop::timedChunk() const {
+  if (!(stepSeconds_ > 0.0)) return lastChunk_ > 0 ? 10 * lastChunk_ : 1;
+  const double steps = std::floor(options_.chunkSeconds / stepSeconds_);
+  const double grown = 10.0 * static_cast<double>(std::max<std::int64_t>(1, lastChunk_));
+  return static_cast<std::int64_t>(std::max(1.0, std::min({steps, grown, double(maxChunk)})));
+}
+
+std::int64_t RunLoop::chunk() {
+  std::int64_t n = std::min({maxChunk, timedChunk(), nextProgress_ - sim_->step()});
   if (sim_->phase() == Phase::shear) {
     const std::int64_t k = schedule_.stepOf(sim_->phaseTime());
     n = std::min(n, schedule_.nextAfter(k) - k);
   }
   if (options_.stopAfterSteps >= 0) n = std::min(n, options_.stopAfterSteps - sessionSteps_);
-  return std::max<std::int64_t>(1, n);
+  lastChunk_ = std::max<std::int64_t>(1, n);
+  return lastChunk_;
 }
 
 void RunLoop::afterChunk(Phase before) {

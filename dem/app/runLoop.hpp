@@ -40,7 +40,8 @@ class RunLoop {
   void say(const std::string& line);
   bool stopDue() const;
   RunOutcome stop();
-  std::int64_t chunk() const;
+  std::int64_t chunk();
+  std::int64_t timedChunk() const;
   void afterChunk(Phase before);
   void onPhaseChange(Phase before);
   void emitShearEvents(std::int64_t k);
@@ -60,6 +61,8 @@ class RunLoop {
   ProgressMeter progress_;
   std::int64_t nextProgress_;
   std::int64_t sessionSteps_ = 0;
+  double stepSeconds_ = 0.0;     // wall time of one step in the last chunk (0: none yet)
+  std::int64_t lastChunk_ = 0;   // steps asked for in the last chunk
   double shearStart_ = 0.0;
   std::int64_t lastShearEvent_ = -1;
   Clock::time_point lastCheckpoint_;

@@ -26,3 +26,8 @@ wetgran_add_test(test_geometry SOURCES test_geometry.cpp LIBS wetgran_dem)
 wetgran_add_test(test_check_run SOURCES test_check_run.cpp LIBS wetgran_dem_app)
 add_dependencies(test_check_run wetgran-dem)
 target_compile_definitions(test_check_run PRIVATE WETGRAN_DEM_EXE="$<TARGET_FILE:wetgran-dem>")
+
+# large systems: stop within bounded wall time, memory refused up front (issue 17 item 5)
+wetgran_add_test(test_run_limits SOURCES test_run_limits.cpp LIBS wetgran_dem_app)
+add_dependencies(test_run_limits wetgran-dem)
+target_compile_definitions(test_run_limits PRIVATE WETGRAN_DEM_EXE="$<TARGET_FILE:wetgran-dem>")
