@@ -241,7 +241,9 @@ std::size_t DemEngine::memoryBytes() const {
 
 std::vector<PairHistory> DemEngine::histories() const {
   std::vector<PairHistory> out;
-  harvestHistories(impl_->list, impl_->hist, impl_->wallList, impl_->p.id, impl_->images, out);
+  // As listed: a checkpoint read back restores the list's springs bit for bit.
+  harvestHistories(impl_->list, impl_->hist, impl_->wallList, impl_->p.id, impl_->images, out,
+                   HistoryFrame::asListed);
   sortHistories(out);
   return out;
 }

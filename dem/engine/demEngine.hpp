@@ -49,7 +49,7 @@ class DemEngine {
  public:
   // Fresh start: particles in any order; their force/torque are computed here.
   DemEngine(const DemEngineSettings& settings, Particles particles);
-  // Continuation: particles (with force/torque of the last step), canonical histories
+  // Continuation: particles (with force/torque of the last step), histories (any frame)
   // and the list state exactly as exported by exportState().
   DemEngine(const DemEngineSettings& settings, Particles particles,
             const std::vector<PairHistory>& histories, const DemListState& list);
@@ -84,7 +84,7 @@ class DemEngine {
   std::size_t rebuildCount() const;
   std::size_t memoryBytes() const;      // particles + list + histories
 
-  // Export for checkpoints (canonical histories sorted by id pair).
+  // Export for checkpoints (histories as listed, PairHistory::storedImage, sorted by id pair).
   std::vector<PairHistory> histories() const;
   DemListState listState() const;
 

@@ -1,5 +1,6 @@
 #include "dem/io/checkpointFile.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "common/version.hpp"
@@ -51,6 +52,8 @@ void writeCheckpoint(const std::string& path, const RheometerState& state, const
     file.setAttribute("/state", "phaseStartTime", state.phaseStartTime);
     file.setAttribute("/state", "wallAngle", state.wallAngle);
     file.setAttribute("/state", "stepsSinceResort", state.stepsSinceResort);
+    // Fill phase only: with it a resumed fill needs not re-draw the fill to learn it.
+    if (state.fillDuration > 0.0) file.setAttribute("/state", "fillDuration", state.fillDuration);
     // Positions at the last neighbour-list rebuild (slot order): with them the resumed
     // run rebuilds the same list and keeps the order of the force sums.
     file.write("/state/neighbourReference", state.neighbourReference);
@@ -71,6 +74,10 @@ void writeCheckpoint(const std::string& path, const RheometerState& state, const
     file.write("/histories/bridgeIntact", column<std::uint8_t>(h, [](const PairHistory& x) {
                  return static_cast<std::uint8_t>(x.bridgeIntact ? 1 : 0);
                }));
+    // The frame of each record's springs (PairHistory::storedImage): with it a resume
+    // restores the springs of seam pairs bit for bit. Absent in older checkpoints.
+    file.write("/histories/storedImage",
+               column<std::uint8_t>(h, [](const PairHistory& x) { return x.storedImage; }));
     file.close();
   });
 }
@@ -108,6 +115,13 @@ Checkpoint readCheckpoint(const std::string& path) {
   s.wallAngle = file.doubleAttribute("/state", "wallAngle");
   s.stepsSinceResort = file.integerAttribute("/state", "stepsSinceResort");
   s.neighbourReference = file.readVec3("/state/neighbourReference");
+  if (file.hasAttribute("/state", "fillDuration")) {
+    s.fillDuration = file.doubleAttribute("/state", "fillDuration");
+    if (!(s.fillDuration > 0.0) || !std::isfinite(s.fillDuration)) {
+      throw std::runtime_error(path + ": /state attribute fillDuration is " +
+                               std::to_string(s.fillDuration) + ", expected a time > 0 s");
+    }
+  }
 
   readParticleColumns(file, s.particles, ParticleFile::checkpoint);
 
@@ -118,9 +132,19 @@ Checkpoint readCheckpoint(const std::string& path) {
   const auto rolling = readColumn(file, "/histories/rollingSpring", m, &Hdf5File::readVec3);
   const auto torsion = readColumn(file, "/histories/torsionSpring", m, &Hdf5File::readVec3);
   const auto bridge = readColumn(file, "/histories/bridgeIntact", m, &Hdf5File::readUint8);
+  // Older checkpoints hold every record in the canonical form (storedImage 0).
+  std::vector<std::uint8_t> storedImage(m, 0);
+  if (file.exists("/histories/storedImage")) {
+    storedImage = readColumn(file, "/histories/storedImage", m, &Hdf5File::readUint8);
+  }
   s.histories.resize(m);
   for (std::size_t k = 0; k < m; ++k) {
-    s.histories[k] = PairHistory{idLow[k], idHigh[k], tangential[k], rolling[k], torsion[k], bridge[k] != 0};
+    if (storedImage[k] > 2) {
+      throw std::runtime_error(path + ": /histories/storedImage[" + std::to_string(k) + "] is " +
+                               std::to_string(int(storedImage[k])) + ", expected 0, 1 or 2");
+    }
+    s.histories[k] = PairHistory{idLow[k],    idHigh[k],     tangential[k], rolling[k],
+                                 torsion[k], bridge[k] != 0, storedImage[k]};
   }
   return c;
 }

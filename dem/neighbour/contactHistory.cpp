@@ -34,9 +34,25 @@ void sortHistories(std::vector<PairHistory>& records) {
   });
 }
 
+namespace {
+// Springs of idHigh in idHigh's frame, idLow seen through image c -> idLow's springs in
+// idLow's own frame: that frame rotated back through the image; the springs change sign.
+void intoLowFrame(PairHistory& r, int c, const ImageTable& images) {
+  r.tangentialSpring = -images.vectorInverse(r.tangentialSpring, c);
+  r.rollingSpring = -images.vectorInverse(r.rollingSpring, c);
+  r.torsionSpring = -images.vectorInverse(r.torsionSpring, c);
+  r.storedImage = 0;
+}
+}  // namespace
+
+void canonicalize(PairHistory& r, const ImageTable& images) {
+  if (r.storedImage != 0) intoLowFrame(r, r.storedImage, images);
+}
+
 void harvestHistories(const NeighbourList& list, const PairHistoryArrays& h,
                       const WallContactList& walls, const std::vector<std::uint64_t>& id,
-                      const ImageTable& images, std::vector<PairHistory>& out) {
+                      const ImageTable& images, std::vector<PairHistory>& out,
+                      HistoryFrame frame) {
   const bool roll = !h.rolling.empty(), tors = !h.torsion.empty();
   for (std::size_t k = 0; k < list.size(); ++k) {
     PairHistory r;
@@ -50,14 +66,11 @@ void harvestHistories(const NeighbourList& list, const PairHistoryArrays& h,
       r.idLow = a;
       r.idHigh = b;
     } else {
-      // The lower id is the imaged particle j: its own frame is the list frame rotated
-      // back through the image; the springs change sign (j relative to i).
-      const int c = list.image[k];
       r.idLow = b;
       r.idHigh = a;
-      r.tangentialSpring = -images.vectorInverse(r.tangentialSpring, c);
-      r.rollingSpring = -images.vectorInverse(r.rollingSpring, c);
-      r.torsionSpring = -images.vectorInverse(r.torsionSpring, c);
+      const int c = list.image[k];
+      if (frame == HistoryFrame::canonical || c == 0) intoLowFrame(r, c, images);
+      else r.storedImage = static_cast<std::uint8_t>(c);
     }
     out.push_back(r);
   }
@@ -86,9 +99,11 @@ void distributeHistories(const std::vector<PairHistory>& records, const Neighbou
     const std::uint64_t a = id[list.first[k]], b = id[list.second[k]];
     const auto it = index.find(a < b ? Key(a, b) : Key(b, a));
     if (it == index.end()) continue;
-    const PairHistory& r = records[it->second];
+    PairHistory r = records[it->second];
+    const bool sameFrame = r.storedImage != 0 && a > b && r.storedImage == list.image[k];
+    if (!sameFrame) canonicalize(r, images);
     Vec3 t = r.tangentialSpring, ro = r.rollingSpring, to = r.torsionSpring;
-    if (a > b) {
+    if (a > b && !sameFrame) {
       const int c = list.image[k];
       t = -images.vector(t, c);
       ro = -images.vector(ro, c);
@@ -116,6 +131,7 @@ void rotateWrappedHistories(std::vector<PairHistory>& records,
   for (PairHistory& r : records) {
     const auto it = code.find(r.idLow);
     if (it == code.end()) continue;
+    canonicalize(r, images);
     r.tangentialSpring = images.vector(r.tangentialSpring, it->second);
     r.rollingSpring = images.vector(r.rollingSpring, it->second);
     r.torsionSpring = images.vector(r.torsionSpring, it->second);

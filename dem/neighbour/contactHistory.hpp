@@ -42,17 +42,28 @@ struct WallContactList {
   std::size_t size() const { return particle.size(); }
 };
 
-// Appends the non-trivial histories of the list (and the wall contacts) in canonical form.
+// How harvestHistories writes the springs of a pair listed as (idHigh, idLow, image != 0):
+// `canonical` rotates them into idLow's frame (needed across rebuilds, where particles
+// are wrapped and the pair may be listed the other way round); `asListed` keeps them
+// bit for bit with the image code (PairHistory::storedImage), for checkpoints.
+enum class HistoryFrame { canonical, asListed };
+
+// Appends the non-trivial histories of the list (and the wall contacts).
 void harvestHistories(const NeighbourList& list, const PairHistoryArrays& h,
                       const WallContactList& walls, const std::vector<std::uint64_t>& id,
-                      const ImageTable& images, std::vector<PairHistory>& out);
+                      const ImageTable& images, std::vector<PairHistory>& out,
+                      HistoryFrame frame = HistoryFrame::canonical);
 
-// Fills `h` (resized to the list) and the wall contacts' springs from canonical records;
-// pairs without a record start from zero.
+// Fills `h` (resized to the list) and the wall contacts' springs from the records;
+// pairs without a record start from zero. A record kept as listed is copied unchanged
+// into an entry of the same orientation and image, and converted otherwise.
 void distributeHistories(const std::vector<PairHistory>& records, const NeighbourList& list,
                          PairHistoryArrays& h, WallContactList& walls,
                          const std::vector<std::uint64_t>& id, const ImageTable& images,
                          bool withRolling, bool withTorsion);
+
+// Brings a record kept as listed into the canonical form (no-op for canonical ones).
+void canonicalize(PairHistory& r, const ImageTable& images);
 
 // Rotates the records whose lower-id particle was moved through image `code` when it
 // was wrapped back into the home cell (idLow -> code, 0 = not wrapped).

@@ -9,6 +9,7 @@ wetgran_add_test(test_config_presets SOURCES test_config_presets.cpp LIBS wetgra
 wetgran_add_test(test_io_schedule SOURCES test_io_schedule.cpp LIBS wetgran_dem_app)
 wetgran_add_test(test_io_coarse_grain SOURCES test_io_coarse_grain.cpp LIBS wetgran_dem_app)
 wetgran_add_test(test_checkpoint_resume SOURCES test_checkpoint_resume.cpp LIBS wetgran_dem_app)
+wetgran_add_test(test_resume_seam SOURCES test_resume_seam.cpp LIBS wetgran_dem_app)
 # The kill -9 test runs the real command in a child process.
 add_dependencies(test_checkpoint_resume wetgran-dem)
 target_compile_definitions(test_checkpoint_resume PRIVATE WETGRAN_DEM_EXE="$<TARGET_FILE:wetgran-dem>")

@@ -24,7 +24,7 @@ struct RheometerState {
   double wallAngle = 0.0;   // rotation angle of the rotating walls [rad]
   // Duration of the fill phase [s] (free fall from the top of the fill) while in the
   // fill, 0 after it: a run resumed in the fill phase needs it. A state without it
-  // (a checkpoint that does not store it) makes resume draw the fill's positions again
+  // (a checkpoint older than /state fillDuration) makes resume draw the fill's positions again
   // (splitBottomRheometer.cpp, resumedFillDuration).
   double fillDuration = 0.0;
   // Neighbour-list state (dem/engine/demEngine.hpp): the positions at the last list

@@ -70,8 +70,8 @@ Particles buildCell(const RunConfig& c, double& fillTop) {
 }
 
 // The fill duration a resumed run needs: none after the fill (it is read only during
-// the fill phase), else the state's own. Only a fill-phase state without it (the
-// checkpoint file does not store it yet, dem/io/checkpointFile) makes the fill's
+// the fill phase), else the state's own (the checkpoint's /state fillDuration). Only a
+// fill-phase state without it (a checkpoint older than that attribute) makes the fill's
 // positions be drawn again, the free particles alone (not the walls, not the engine).
 double resumedFillDuration(const RunConfig& c, const RheometerState& state) {
   if (state.phase != Phase::fill) return 0.0;
