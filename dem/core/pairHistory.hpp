@@ -21,7 +21,7 @@ struct PairHistory {
   std::uint64_t idLow = 0;
   std::uint64_t idHigh = 0;
   Vec3 tangentialSpring = Vec3::Zero();  // chi (Eq. 9), oriented from idLow's view
-  Vec3 rollingSpring = Vec3::Zero();
+  Vec3 rollingSpring = Vec3::Zero();     // the same from either particle's view
   Vec3 torsionSpring = Vec3::Zero();
   bool bridgeIntact = false;  // capillary bridge formed and not yet ruptured (Eq. 12)
   std::uint8_t storedImage = 0;  // 0: canonical; else the frame described above

@@ -36,10 +36,13 @@ void sortHistories(std::vector<PairHistory>& records) {
 
 namespace {
 // Springs of idHigh in idHigh's frame, idLow seen through image c -> idLow's springs in
-// idLow's own frame: that frame rotated back through the image; the springs change sign.
+// idLow's own frame: that frame rotated back through the image. Seen from the other
+// particle (n -> -n, omega_i - omega_j -> omega_j - omega_i) the tangential (Eq. 9)
+// and torsion springs change sign, the rolling one does not: its velocity
+// -R_eff (omega_i - omega_j) x n is the same from both sides (rollingResistance.hpp).
 void intoLowFrame(PairHistory& r, int c, const ImageTable& images) {
   r.tangentialSpring = -images.vectorInverse(r.tangentialSpring, c);
-  r.rollingSpring = -images.vectorInverse(r.rollingSpring, c);
+  r.rollingSpring = images.vectorInverse(r.rollingSpring, c);
   r.torsionSpring = -images.vectorInverse(r.torsionSpring, c);
   r.storedImage = 0;
 }
@@ -106,7 +109,7 @@ void distributeHistories(const std::vector<PairHistory>& records, const Neighbou
     if (a > b && !sameFrame) {
       const int c = list.image[k];
       t = -images.vector(t, c);
-      ro = -images.vector(ro, c);
+      ro = images.vector(ro, c);  // no sign change: see intoLowFrame
       to = -images.vector(to, c);
     }
     h.tangential[k] = t;

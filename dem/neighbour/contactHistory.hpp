@@ -7,8 +7,10 @@
 // Canonical form: the springs are those of the particle with the lower id relative to
 // the other, expressed in the frame of the lower-id particle's own (home) position.
 // In the list, a pair (i, j, image) stores them for i relative to j in i's frame,
-// j being seen through `image`; the conversion flips the sign when id_i > id_j and
-// rotates through the image when the lower-id particle is the imaged one.
+// j being seen through `image`; the conversion flips the sign of the tangential and
+// torsion springs (not the rolling one, whose velocity -R_eff (omega_i - omega_j) x n
+// is the same from both sides) when id_i > id_j and rotates through the image when
+// the lower-id particle is the imaged one.
 //
 // Wall contacts use the same record with idHigh = wallHistoryId(w).
 #include <cstdint>
