@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 namespace wetgran::dem::cg {
 
@@ -59,6 +60,31 @@ void depositHalf(const Vec3& x, const Vec3& f, const Vec3& fc, const Vec3& l, do
     sums.contactMoment[cw.cell] += pointWeight * cw.weight * moment;
     sums.capillaryMoment[cw.cell] += pointWeight * cw.weight * capMoment;
   }
+}
+
+// The rotation about z that carries vectors of i's frame into j's own (home) frame: the
+// identity unless the pair interacts across the periodic seam of a sector, where the
+// record's force is i's (i's frame) and j's branch vector is in j's frame
+// (dem/engine/contactRecords.cpp). Across the seam the contact point seen from j's home,
+// x_j + l_j, is the one seen from i, x_i + l_i, rotated back by the sector angle; the sign
+// is the one that maps the two onto each other (a translation image, or a full ring,
+// leaves vectors as they are). Returns (cos, sin) of the angle.
+std::pair<double, double> intoFrameOfJ(const ContactRecord& k, const Snapshot& s, double sectorAngle) {
+  const Vec3 ci = s.position[k.i] + k.branchI, cj = s.position[k.j] + k.branchJ;
+  const double reach = k.branchI.norm() + k.branchJ.norm();
+  if ((ci - cj).norm() <= reach || !(sectorAngle < 2.0 * pi)) return {1.0, 0.0};
+  const double c = std::cos(sectorAngle), sn = std::sin(sectorAngle);
+  for (const double sign : {1.0, -1.0}) {
+    // Rotating i's contact point by sign * angle must give j's.
+    const Vec3 rotated(c * ci.x() - sign * sn * ci.y(), sign * sn * ci.x() + c * ci.y(), ci.z());
+    if ((rotated - cj).norm() <= reach) return {c, sign * sn};
+  }
+  return {1.0, 0.0};
+}
+
+Vec3 rotatedAboutZ(const Vec3& v, std::pair<double, double> cs) {
+  if (cs.second == 0.0) return v;  // not across a seam: the vector as it is, bit for bit
+  return Vec3(cs.first * v.x() - cs.second * v.y(), cs.second * v.x() + cs.first * v.y(), v.z());
 }
 
 void depositContactHalf(const Vec3& centre, const Vec3& f, const Vec3& fc, const Vec3& l, bool wall,
@@ -139,7 +165,10 @@ void depositSnapshot(const Snapshot& s, const CylindricalGrid& grid, const Kerne
     const bool freeJ = s.mobility[k.j] == Mobility::free;
     if (!freeI && !freeJ) continue;
     depositContactHalf(s.position[k.i], k.force, k.capillaryForce, k.branchI, !freeI, grid, kernel, sums, w);
-    depositContactHalf(s.position[k.j], -k.force, -k.capillaryForce, k.branchJ, !freeJ, grid, kernel, sums, w);
+    // j's half of -f (x) l (Eq. 15) in j's own frame, like its position and branch vector.
+    const auto toJ = intoFrameOfJ(k, s, grid.sectorAngle());
+    depositContactHalf(s.position[k.j], rotatedAboutZ(-k.force, toJ), rotatedAboutZ(-k.capillaryForce, toJ),
+                       k.branchJ, !freeJ, grid, kernel, sums, w);
   }
 }
 

@@ -11,7 +11,8 @@ namespace wetgran::dem {
 namespace {
 
 // Eq. 8-10 of a touching pair, i's frame; j's velocities already seen through its image.
-// issue 10: the record mixes frames at the periodic seam; kept as it is for bit-identity.
+// The record gives this force in i's frame and j's branch vector in j's own frame; across
+// the seam coarse graining rotates -f into j's frame for j's half (cellSums.cpp).
 Vec3 mechanicalForce(const PairLaw& law, const Vec3& n, double delta, double ai, double aj,
                      const Vec3& vi, const Vec3& wi, const Vec3& vj, const Vec3& wj, const Vec3& chi) {
   const Vec3 vr = vi - vj - (ai * wi + aj * wj).cross(n);

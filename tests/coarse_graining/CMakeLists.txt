@@ -11,3 +11,5 @@ wetgran_add_test(test_coarse_graining
     test_timeAverage.cpp
     test_fieldsFile.cpp
   LIBS wetgran_coarse_graining)
+# The engine's contact records across the periodic seam, deposited (issue 10, item 1).
+wetgran_add_test(test_seam_stress SOURCES test_seamStress.cpp LIBS wetgran_coarse_graining wetgran_dem)
