@@ -7,8 +7,10 @@
 // Canonical form: the springs are those of the particle with the lower id relative to
 // the other, expressed in the frame of the lower-id particle's own (home) position.
 // In the list, a pair (i, j, image) stores them for i relative to j in i's frame,
-// j being seen through `image`; the conversion flips the sign when id_i > id_j and
-// rotates through the image when the lower-id particle is the imaged one.
+// j being seen through `image`; the conversion flips the sign of the tangential and
+// torsion springs (not the rolling one, whose velocity -R_eff (omega_i - omega_j) x n
+// is the same from both sides) when id_i > id_j and rotates through the image when
+// the lower-id particle is the imaged one.
 //
 // Wall contacts use the same record with idHigh = wallHistoryId(w).
 #include <cstdint>
@@ -42,17 +44,28 @@ struct WallContactList {
   std::size_t size() const { return particle.size(); }
 };
 
-// Appends the non-trivial histories of the list (and the wall contacts) in canonical form.
+// How harvestHistories writes the springs of a pair listed as (idHigh, idLow, image != 0):
+// `canonical` rotates them into idLow's frame (needed across rebuilds, where particles
+// are wrapped and the pair may be listed the other way round); `asListed` keeps them
+// bit for bit with the image code (PairHistory::storedImage), for checkpoints.
+enum class HistoryFrame { canonical, asListed };
+
+// Appends the non-trivial histories of the list (and the wall contacts).
 void harvestHistories(const NeighbourList& list, const PairHistoryArrays& h,
                       const WallContactList& walls, const std::vector<std::uint64_t>& id,
-                      const ImageTable& images, std::vector<PairHistory>& out);
+                      const ImageTable& images, std::vector<PairHistory>& out,
+                      HistoryFrame frame = HistoryFrame::canonical);
 
-// Fills `h` (resized to the list) and the wall contacts' springs from canonical records;
-// pairs without a record start from zero.
+// Fills `h` (resized to the list) and the wall contacts' springs from the records;
+// pairs without a record start from zero. A record kept as listed is copied unchanged
+// into an entry of the same orientation and image, and converted otherwise.
 void distributeHistories(const std::vector<PairHistory>& records, const NeighbourList& list,
                          PairHistoryArrays& h, WallContactList& walls,
                          const std::vector<std::uint64_t>& id, const ImageTable& images,
                          bool withRolling, bool withTorsion);
+
+// Brings a record kept as listed into the canonical form (no-op for canonical ones).
+void canonicalize(PairHistory& r, const ImageTable& images);
 
 // Rotates the records whose lower-id particle was moved through image `code` when it
 // was wrapped back into the home cell (idLow -> code, 0 = not wrapped).
