@@ -10,6 +10,14 @@
 
 namespace wetgran::fieldsLayout {
 
+// Root attributes that identify the file, as on every HDF5 file of a run (text, int64).
+// Files without them are version 1 (before issue 17): readers still accept them.
+inline constexpr char formatAttribute[] = "format", formatVersionAttribute[] = "formatVersion";
+inline constexpr char format[] = "wetgran-fields";
+// 2: format attributes, units on every dataset, integer counts, simulated times with
+// the shear start recorded, /metadata name and runId, a temporal collection in the xdmf.
+inline constexpr int formatVersion = 2;
+
 // Groups of fields.h5.
 inline constexpr char gridGroup[] = "/grid";
 inline constexpr char cellsGroup[] = "/cells";
@@ -78,9 +86,45 @@ inline constexpr char config[] = "config", configFile[] = "configFile", version[
                       particleDensity[] = "particleDensity", angularVelocity[] = "angularVelocity",
                       innerRadius[] = "innerRadius", outerRadius[] = "outerRadius",
                       stressSign[] = "stressSign", tensorOrder[] = "tensorOrder";
+// Version 2: the run's name and id (as in its snapshots and checkpoint), and the
+// simulated time at which the shear began (timeStart, timeEnd are simulated times; the
+// shear time of a sample is t - shearStartTime; version 1 stored shear times there).
+inline constexpr char name[] = "name", runId[] = "runId", shearStartTime[] = "shearStartTime";
 }  // namespace metadata
 
-// The companions beside fields.h5.
+// Every dataset carries a text attribute `units` (version 2): an SI unit, "1" for a
+// dimensionless quantity, "-" for what is no quantity (bit sets, codes, node indices).
+inline constexpr char unitsAttribute[] = "units";
+struct DatasetUnit {
+  const char* group;
+  const char* name;
+  const char* units;
+};
+inline constexpr std::array<DatasetUnit, 33> datasetUnits{{
+    {cellsGroup, cell::r, "m"},          {cellsGroup, cell::z, "m"},
+    {cellsGroup, cell::phi, "1"},        {cellsGroup, cell::gammadot, "1/s"},
+    {cellsGroup, cell::tau, "Pa"},       {cellsGroup, cell::p, "Pa"},
+    {cellsGroup, cell::eta, "Pa s"},     {cellsGroup, cell::I, "1"},
+    {cellsGroup, cell::mu, "1"},         {cellsGroup, cell::count, "1"},
+    {cellsGroup, cell::flags, "-"},      {cellsGroup, cell::volume, "m^3"},
+    {cellsGroup, cell::omega, "rad/s"},  {cellsGroup, cell::u, "m/s"},
+    {cellsGroup, cell::sigma, "Pa"},     {cellsGroup, cell::sigmaKinetic, "Pa"},
+    {cellsGroup, cell::sigmaCapillary, "Pa"},
+    {gridGroup, grid::rEdges, "m"},      {gridGroup, grid::zEdges, "m"},
+    {shearBandGroup, band::z, "m"},      {shearBandGroup, band::Rc, "m"},
+    {shearBandGroup, band::RcError, "m"}, {shearBandGroup, band::W, "m"},
+    {shearBandGroup, band::WError, "m"}, {shearBandGroup, band::A, "1"},
+    {shearBandGroup, band::AError, "1"}, {shearBandGroup, band::B, "1"},
+    {shearBandGroup, band::BError, "1"}, {shearBandGroup, band::rmsResidual, "1"},
+    {shearBandGroup, band::points, "1"}, {shearBandGroup, band::status, "-"},
+    {xdmfGroup, xdmf::nodes, "m"},       {xdmfGroup, xdmf::quads, "-"},
+}};
+
+// The companions beside a fields file, named after it so that two fields files in one
+// folder never share one: STEM.h5 has STEM.xdmf, STEM.cells.csv and STEM.shearBands.csv,
+// except the run's own fields.h5, whose tables keep their names cells.csv and
+// shearBands.csv (dem/coarse_graining/fieldsFile: csvPathFor, shearBandsCsvPathFor).
+inline constexpr char defaultStem[] = "fields";
 inline constexpr char cellsCsvName[] = "cells.csv";
 inline constexpr char shearBandsCsvName[] = "shearBands.csv";
 

@@ -2,7 +2,9 @@
 // `wetgran-dem coarse-grain RUN`: the off-line micro-macro transition. Feeds the run's
 // raw snapshots (RUN/snapshots/*.h5, in time order) to the same time average that the
 // on-line mode uses (dem/coarse_graining/timeAverage) and writes RUN/fields.h5 with
-// fields.xdmf and cells.csv beside it (dem/coarse_graining/fieldsFile).
+// its companions beside it (dem/coarse_graining/fieldsFile: --out OTHER.h5 gives
+// OTHER.xdmf, OTHER.cells.csv, OTHER.shearBands.csv). Every snapshot must belong to the
+// run (its run id, dem/io/runId.hpp), else nothing is written.
 #include <iosfwd>
 #include <string>
 

@@ -59,4 +59,13 @@ std::int64_t OutputSchedule::nextAfter(std::int64_t k) const {
 
 std::int64_t OutputSchedule::stepOf(double shearTime) const { return std::llround(shearTime / dt_); }
 
+std::vector<std::int64_t> OutputSchedule::sampleStepsUpTo(std::int64_t upTo) const {
+  std::vector<std::int64_t> steps;
+  for (std::int64_t k = samples_.on && samples_.due(0) ? 0 : samples_.nextAfter(0); k <= upTo;
+       k = samples_.nextAfter(k)) {
+    if (samples_.due(k)) steps.push_back(k);
+  }
+  return steps;
+}
+
 }  // namespace wetgran::dem::app

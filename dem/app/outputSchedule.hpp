@@ -8,6 +8,7 @@
 //                       averaging.interval_s from averaging.start_s to averaging.end_s
 //                       (the on-line average is rebuilt from these files on resume).
 #include <cstdint>
+#include <vector>
 
 #include "dem/config/parameters.hpp"
 
@@ -28,6 +29,9 @@ class OutputSchedule {
   std::int64_t nextAfter(std::int64_t k) const;
   std::int64_t finalStep() const { return final_; }
   std::int64_t stepOf(double shearTime) const;
+  // The shear steps k <= upTo of the on-line average's samples (none unless
+  // averaging.online): the snapshots a resume must find to rebuild the average.
+  std::vector<std::int64_t> sampleStepsUpTo(std::int64_t upTo) const;
 
  private:
   // Instants start + n * interval (n = 0, 1, ...) up to `end`, each rounded to the

@@ -13,6 +13,7 @@
 #include "dem/config/configWriter.hpp"
 #include "common/atomicWrite.hpp"
 #include "dem/io/checkpointFile.hpp"
+#include "dem/io/runId.hpp"
 #include "dem/experiments/splitBottom/splitBottomRheometer.hpp"
 
 namespace wetgran::dem::app {
@@ -26,14 +27,13 @@ void useThreads(RunConfig& config) {
   omp_set_num_threads(config.threads);
 }
 
-// Removes what a previous run left in `folder` (only the files a run writes).
+// Removes what a previous run left in `folder` (only the files a run writes: the
+// fields file with every companion cg::writeFields puts beside it).
 void clearRunFolder(const RunFolder& folder) {
-  for (const fs::path& p : {folder.config(), folder.checkpoint(), folder.log(), folder.fields(),
-                            fs::path(cg::xdmfPathFor(folder.fields().string())),
-                            fs::path(cg::csvPathFor(folder.fields().string())),
-                            folder.root / "particles.pvd"}) {
+  for (const fs::path& p : {folder.config(), folder.checkpoint(), folder.log(), folder.root / "particles.pvd"}) {
     fs::remove(p);
   }
+  for (const std::string& p : cg::fieldsFilesFor(folder.fields().string())) fs::remove(p);
   fs::remove_all(folder.root / "particles");
   fs::remove_all(folder.snapshots());
 }
@@ -61,7 +61,8 @@ RunOutcome startRun(RunConfig config, const std::string& folderPath, const Drive
   // The text of config.toml and of every output's metadata records the thread count
   // used; it is written from the values, which it reads back to (what resume reads).
   config = withResolvedText(config);
-  common::writeTextAtomically(folder.config().string(), config.sourceText);
+  config.runId = io::newRunId();  // every file of the run carries it (dem/io/runId.hpp)
+  common::writeTextAtomically(folder.config().string(), io::runIdComment(config.runId) + config.sourceText);
   RunLoop loop(config, folder, options, std::make_unique<SplitBottomRheometer>(config));
   return loop.run();
 }
@@ -77,6 +78,11 @@ RunOutcome resumeRun(const std::string& folderPath, const DriverOptions& options
   // config.toml cannot silently change the continued trajectory.
   RunConfig config = configFromText(checkpoint.configText, folder.checkpoint().string() + ":/metadata/config");
   config.sourceFile = folder.config().string();
+  config.runId = checkpoint.runId;  // resume keeps the run's id
+  const std::string configId = io::runIdOfConfigFile(folder.config().string());
+  if (!configId.empty()) {
+    io::requireSameRun(folder.config().string(), configId, folder.checkpoint().string(), checkpoint.runId);
+  }
   useThreads(config);
   if (checkpoint.state.phase == Phase::done) {
     std::ostream& out = options.out ? *options.out : std::cout;

@@ -4,11 +4,13 @@
 #include <cmath>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
 
 #include "dem/app/snapshotList.hpp"
 #include "dem/app/stopSignal.hpp"
 #include "dem/coarse_graining/fieldsFile.hpp"
 #include "dem/io/checkpointFile.hpp"
+#include "dem/io/runId.hpp"
 #include "dem/io/snapshotFile.hpp"
 
 namespace wetgran::dem::app {
@@ -64,14 +66,45 @@ void RunLoop::continueFromCheckpoint() {
     shearStart_ = sim_->time() - sim_->phaseTime();
     lastShearEvent_ = schedule_.stepOf(sim_->phaseTime());
   }
+  // Every snapshot in the folder must be this run's: one from elsewhere would enter the
+  // average now or in a later coarse-grain (issue 17 item 4).
+  const std::vector<SnapshotFile> files = listSnapshots(folder_.snapshots());
+  for (const SnapshotFile& file : files) {
+    io::requireSameRun(file.path.string(), io::runIdOf(file.path.string()), folder_.checkpoint().string(),
+                       config_.runId);
+  }
   if (!average_) return;
+  requireAverageSnapshots();
   // Rebuild the on-line average from the snapshots written before the checkpoint;
   // later files are left-overs of the interrupted session and will be rewritten.
-  for (const SnapshotFile& file : listSnapshots(folder_.snapshots())) {
+  for (const SnapshotFile& file : files) {
     if (file.step <= step) average_->add(readSnapshot(file.path.string()));
   }
   say("on-line average: " + std::to_string(average_->sampleCount()) + " samples re-read from " +
       folder_.snapshots().string());
+}
+
+// Global steps of the average's samples up to the checkpoint (shear phase only).
+std::vector<std::int64_t> RunLoop::sampleSteps() const {
+  std::vector<std::int64_t> steps;
+  if (sim_->phase() != Phase::shear) return steps;
+  const std::int64_t k = schedule_.stepOf(sim_->phaseTime());
+  const std::int64_t shearStartStep = sim_->step() - k;
+  for (std::int64_t s : schedule_.sampleStepsUpTo(k)) steps.push_back(shearStartStep + s);
+  return steps;
+}
+
+// A deleted sample would silently shrink the average: refuse to resume without it.
+void RunLoop::requireAverageSnapshots() const {
+  for (std::int64_t s : sampleSteps()) {
+    const fs::path file = folder_.snapshot(s);
+    if (!fs::exists(file)) {
+      throw std::runtime_error(file.string() + " is missing: the on-line average sampled it before the checkpoint (" +
+                               folder_.checkpoint().string() + ", step " + std::to_string(sim_->step()) +
+                               "). Restore it, or start the run afresh with `wetgran-dem run CONFIG --out " +
+                               folder_.root.string() + " --overwrite`.");
+    }
+  }
 }
 
 RunOutcome RunLoop::run() {

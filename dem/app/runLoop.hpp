@@ -11,6 +11,7 @@
 #include <optional>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "dem/app/outputSchedule.hpp"
 #include "dem/app/progressMeter.hpp"
@@ -29,7 +30,10 @@ class RunLoop {
   RunLoop(const RunConfig& config, const RunFolder& folder, const DriverOptions& options,
           std::unique_ptr<SplitBottomRheometer> sim);
 
-  // For resume: outputs up to the checkpoint's step exist already.
+  // For resume: outputs up to the checkpoint's step exist already. Throws naming the
+  // file if a snapshot in RUN/snapshots belongs to another run (dem/io/runId.hpp) or a
+  // sample of the on-line average is missing (resume then refuses rather than average
+  // fewer samples; docs/file-formats.md).
   void continueFromCheckpoint();
 
   RunOutcome run();
@@ -37,6 +41,8 @@ class RunLoop {
  private:
   using Clock = std::chrono::steady_clock;
 
+  std::vector<std::int64_t> sampleSteps() const;
+  void requireAverageSnapshots() const;
   void say(const std::string& line);
   bool stopDue() const;
   RunOutcome stop();

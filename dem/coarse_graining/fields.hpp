@@ -25,7 +25,8 @@ using fieldsLayout::wallLayer;
 struct Fields {
   CylindricalGrid grid;
   std::size_t samples = 0;
-  double timeStart = 0.0, timeEnd = 0.0;  // shear times of the first and last sample [s]
+  double timeStart = 0.0, timeEnd = 0.0;  // simulated times of the first and last sample [s]
+  double shearStartTime = 0.0;            // simulated time at which the shear began [s]
   double angularVelocity = 0.0;           // Omega of the rotating walls [rad/s]
   double particleDiameter = 0.0;          // d_P in Eq. 20 [m]
   double particleDensity = 0.0;           // rho_P in Eq. 20 [kg/m^3]

@@ -24,6 +24,14 @@ std::string header(const Columns& columns) {
 // and std::stod all read it).
 std::ostream& putNumber(std::ostream& out, double v) { return std::isnan(v) ? out << "nan" : out << v; }
 
+// Times with all their digits, so that the time matches the .pvd's.
+std::string xdmfNumber(double v) {
+  std::ostringstream s;
+  s.precision(17);
+  s << v;
+  return s.str();
+}
+
 void attribute(std::ostream& out, const std::string& h5, const char* name, const char* type, std::size_t n,
                std::size_t components, const char* numberType = "Float", int precision = 8) {
   out << "      <Attribute Name=\"" << name << "\" AttributeType=\"" << type << "\" Center=\"Cell\">\n"
@@ -43,8 +51,14 @@ void writeFieldsXdmf(const std::string& path, const std::string& h5, const Field
       << "<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
       << "<!-- wetgran coarse-grained fields: cells of the (r, z) grid drawn in the x-y plane (x = r, y = z);\n"
       << "     vectors and tensors in the local basis (r, phi, z). Layout: docs/file-formats.md. -->\n"
-      << "<Xdmf Version=\"2.0\">\n  <Domain>\n    <Grid Name=\"fields\" GridType=\"Uniform\">\n"
-      << "      <Time Value=\"" << f.timeEnd << "\"/>\n"
+      << "<!-- Time: simulated time [s] of the last sample, the clock of particles.pvd; the shear\n"
+      << "     began at " << f.shearStartTime << " s. -->\n"
+      << "<Xdmf Version=\"2.0\">\n  <Domain>\n"
+      // A temporal collection of one grid: ParaView's Xdmf3 readers report a time step
+      // only for a grid inside such a collection (the Xdmf 2 reader accepts both).
+      << "   <Grid Name=\"fieldsSeries\" GridType=\"Collection\" CollectionType=\"Temporal\">\n"
+      << "    <Grid Name=\"fields\" GridType=\"Uniform\">\n"
+      << "      <Time TimeType=\"Single\" Value=\"" << xdmfNumber(f.timeEnd) << "\"/>\n"
       << "      <Topology TopologyType=\"Quadrilateral\" NumberOfElements=\"" << n << "\">\n"
       << "        <DataItem Dimensions=\"" << n << " 4\" NumberType=\"Int\" Precision=\"4\" Format=\"HDF\">" << h5
       << ":" << layout::xdmfGroup << "/" << layout::xdmf::quads << "</DataItem>\n      </Topology>\n"
@@ -58,7 +72,7 @@ void writeFieldsXdmf(const std::string& path, const std::string& h5, const Field
   attribute(out, h5, c::sigma, "Tensor", n, 9);
   attribute(out, h5, c::sigmaKinetic, "Tensor", n, 9);
   attribute(out, h5, c::sigmaCapillary, "Tensor", n, 9);
-  out << "    </Grid>\n  </Domain>\n</Xdmf>\n";
+  out << "    </Grid>\n   </Grid>\n  </Domain>\n</Xdmf>\n";
   common::writeTextAtomically(path, out.str());
 }
 

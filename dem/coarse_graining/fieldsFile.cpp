@@ -48,6 +48,8 @@ std::vector<double> bandColumn(const std::vector<ShearBandFit>& fits, Get get) {
 void writeHdf5(const std::string& path, const std::string& shownPath, const Fields& f, const RunConfig& config) {
   const CylindricalGrid& g = f.grid;
   Hdf5File file(path, Hdf5File::Mode::create, shownPath);
+  file.setFixedTextAttribute("/", layout::formatAttribute, layout::format);
+  file.setAttribute("/", layout::formatVersionAttribute, std::int64_t{layout::formatVersion});
   {
     namespace a = layout::grid;
     const char* grid = layout::gridGroup;
@@ -56,8 +58,8 @@ void writeHdf5(const std::string& path, const std::string& shownPath, const Fiel
     file.setAttribute(grid, a::zMin, g.zMin());
     file.setAttribute(grid, a::radialCellSize, g.radialSize());
     file.setAttribute(grid, a::verticalCellSize, g.verticalSize());
-    file.setAttribute(grid, a::radialCount, static_cast<double>(g.radialCount()));
-    file.setAttribute(grid, a::verticalCount, static_cast<double>(g.verticalCount()));
+    file.setAttribute(grid, a::radialCount, static_cast<std::int64_t>(g.radialCount()));
+    file.setAttribute(grid, a::verticalCount, static_cast<std::int64_t>(g.verticalCount()));
     file.setAttribute(grid, a::sectorAngle, g.sectorAngle());
     file.setFixedTextAttribute(grid, a::cellOrder, "flat index = iz * radialCount + ir (r fastest)");
     std::vector<double> rEdges, zEdges;
@@ -137,9 +139,12 @@ void writeHdf5(const std::string& path, const std::string& shownPath, const Fiel
     file.setFixedTextAttribute(m, a::config, config.sourceText);
     file.setFixedTextAttribute(m, a::configFile, config.sourceFile);
     file.setFixedTextAttribute(m, a::version, versionString());
+    file.setFixedTextAttribute(m, a::name, config.name);
+    file.setFixedTextAttribute(m, a::runId, config.runId);
     file.setAttribute(m, a::timeStart, f.timeStart);
     file.setAttribute(m, a::timeEnd, f.timeEnd);
-    file.setAttribute(m, a::samples, static_cast<double>(f.samples));
+    file.setAttribute(m, a::shearStartTime, f.shearStartTime);
+    file.setAttribute(m, a::samples, static_cast<std::int64_t>(f.samples));
     file.setAttribute(m, a::averagingStart, config.averaging.start);
     file.setAttribute(m, a::averagingEnd, config.averaging.end);
     file.setAttribute(m, a::averagingInterval, config.averaging.interval);
@@ -152,6 +157,9 @@ void writeHdf5(const std::string& path, const std::string& shownPath, const Fiel
     file.setAttribute(m, a::outerRadius, config.cell.outerRadius);
     file.setFixedTextAttribute(m, a::stressSign, "compressive positive: sigma = (sum m v'v' - sum f_ij (x) l_ij) / V");
     file.setFixedTextAttribute(m, a::tensorOrder, "row-major in the local basis (r, phi, z)");
+  }
+  for (const layout::DatasetUnit& u : layout::datasetUnits) {
+    file.setFixedTextAttribute(in(u.group, u.name), layout::unitsAttribute, u.units);
   }
   file.close();
 }
@@ -184,12 +192,23 @@ std::string xdmfPathFor(const std::string& h5Path) {
   return std::filesystem::path(h5Path).replace_extension(".xdmf").string();
 }
 
-std::string csvPathFor(const std::string& h5Path) {
-  return (std::filesystem::path(h5Path).parent_path() / layout::cellsCsvName).string();
+namespace {
+// STEM.h5 -> STEM.<name>, or plain <name> beside the run's own fields.h5.
+std::string companionPath(const std::string& h5Path, const char* name) {
+  const std::filesystem::path h5(h5Path);
+  const std::string stem = h5.stem().string();
+  return (h5.parent_path() / (stem == layout::defaultStem ? std::string(name) : stem + "." + name)).string();
 }
+}  // namespace
+
+std::string csvPathFor(const std::string& h5Path) { return companionPath(h5Path, layout::cellsCsvName); }
 
 std::string shearBandsCsvPathFor(const std::string& h5Path) {
-  return (std::filesystem::path(h5Path).parent_path() / layout::shearBandsCsvName).string();
+  return companionPath(h5Path, layout::shearBandsCsvName);
+}
+
+std::vector<std::string> fieldsFilesFor(const std::string& h5Path) {
+  return {h5Path, xdmfPathFor(h5Path), csvPathFor(h5Path), shearBandsCsvPathFor(h5Path)};
 }
 
 void writeFields(const std::string& h5Path, const Fields& fields, const RunConfig& config) {
@@ -213,6 +232,8 @@ Fields readFields(const std::string& path) {
   f.samples = static_cast<std::size_t>(meta(m::samples));
   f.timeStart = meta(m::timeStart);
   f.timeEnd = meta(m::timeEnd);
+  // Version 1 has no shear start: its times were shear times, i.e. 0 is the start.
+  if (file.hasAttribute(layout::metadataGroup, m::shearStartTime)) f.shearStartTime = meta(m::shearStartTime);
   f.angularVelocity = meta(m::angularVelocity);
   f.particleDiameter = meta(m::particleDiameter);
   f.particleDensity = meta(m::particleDensity);

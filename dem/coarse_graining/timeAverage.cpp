@@ -49,8 +49,12 @@ bool TimeAverage::wouldSample(double t) const {
 void TimeAverage::add(const Snapshot& s) {
   if (!wouldSample(s.shearTime)) return;
   depositSnapshot(s, grid_, kernel_, sums_);
-  if (samples_ == 0) firstTime_ = s.shearTime;
-  lastTime_ = s.shearTime;
+  // Simulated times, the clock of the snapshots and particles.pvd (docs/file-formats.md).
+  if (samples_ == 0) {
+    firstTime_ = s.time;
+    shearStartTime_ = s.time - s.shearTime;
+  }
+  lastTime_ = s.time;
   ++samples_;
   const CoarseGrainingParameters& a = config_.averaging;
   const double k = std::floor((s.shearTime - a.start) / a.interval + samplingTolerance);
@@ -67,6 +71,7 @@ Fields TimeAverage::evaluate() const {
   Fields f = deriveFields(sums_, samples_, grid_, config_);
   f.timeStart = firstTime_;
   f.timeEnd = lastTime_;
+  f.shearStartTime = shearStartTime_;
   return f;
 }
 

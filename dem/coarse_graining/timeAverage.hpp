@@ -42,7 +42,8 @@ class TimeAverage {
   CellSums sums_;
   std::size_t samples_ = 0;
   double nextSample_;
-  double firstTime_ = 0.0, lastTime_ = 0.0;
+  double firstTime_ = 0.0, lastTime_ = 0.0;  // simulated times of the first and last sample
+  double shearStartTime_ = 0.0;
 };
 
 }  // namespace wetgran::dem::cg

@@ -81,6 +81,9 @@ struct RunConfig {
   std::string name = "run";
   std::string sourceFile;  // the TOML file this came from (for messages and metadata)
   std::string sourceText;  // its full text, stored in every output file's metadata
+  // Not a TOML key: the random id `wetgran-dem run` gives a run (resume keeps it), stored
+  // in every file of the run so that files of another run are refused (dem/io/runId.hpp).
+  std::string runId;
   int threads = 0;         // OpenMP threads; 0 = OMP_NUM_THREADS or all cores
   MaterialParameters material;
   CellGeometry cell;

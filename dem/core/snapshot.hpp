@@ -33,6 +33,9 @@ struct Snapshot : Particles {
   double shearTime = 0.0;         // time since the shear phase started [s]
   double wallAngularVelocity = 0; // Omega of the rotating walls [rad/s]
   std::vector<ContactRecord> contacts;
+  // Per contact, as read from a snapshot file (version >= 2): j's periodic image, -1, 0
+  // or +1 sector rotations (dem/io/snapshotFile.hpp, contactImage); empty otherwise.
+  std::vector<std::int32_t> contactImage;
 };
 
 }  // namespace wetgran::dem

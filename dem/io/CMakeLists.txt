@@ -2,6 +2,7 @@
 # atomic write are common/'s).
 target_sources(wetgran_dem PRIVATE
   checkpointFile.cpp
+  runId.cpp
   particleColumns.cpp
   particleSeries.cpp
   snapshotFile.cpp)

@@ -4,6 +4,7 @@
 
 #include "common/version.hpp"
 #include "dem/io/particleColumns.hpp"
+#include "dem/io/runId.hpp"
 #include "common/atomicWrite.hpp"
 #include "common/hdf5File.hpp"
 
@@ -42,6 +43,7 @@ void writeCheckpoint(const std::string& path, const RheometerState& state, const
     file.createGroup("/metadata");
     file.setAttribute("/metadata", "version", versionString());
     file.setAttribute("/metadata", "name", config.name);
+    file.setAttribute("/metadata", runIdAttribute, config.runId);
     file.writeText("/metadata/config", config.sourceText);
 
     file.createGroup("/state");
@@ -95,6 +97,7 @@ Checkpoint readCheckpoint(const std::string& path) {
   Checkpoint c;
   c.version = file.textAttribute("/metadata", "version");
   c.configText = file.readText("/metadata/config");
+  if (file.hasAttribute("/metadata", runIdAttribute)) c.runId = file.textAttribute("/metadata", runIdAttribute);
 
   RheometerState& s = c.state;
   const std::int64_t phase = file.integerAttribute("/state", "phase");

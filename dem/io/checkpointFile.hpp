@@ -18,6 +18,7 @@ struct Checkpoint {
   RheometerState state;
   std::string configText;  // RunConfig::sourceText of the run (resolved TOML)
   std::string version;     // wetgran version that wrote it
+  std::string runId;       // the run's id (dem/io/runId.hpp); "" in files from before run ids
 };
 
 // Writes `state` and `config.sourceText` to `path`, replacing it atomically.

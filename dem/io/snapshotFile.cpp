@@ -1,10 +1,12 @@
 #include "dem/io/snapshotFile.hpp"
 
+#include <cmath>
 #include <stdexcept>
 #include <vector>
 
 #include "common/version.hpp"
 #include "dem/io/particleColumns.hpp"
+#include "dem/io/runId.hpp"
 #include "common/atomicWrite.hpp"
 #include "common/hdf5File.hpp"
 
@@ -28,7 +30,27 @@ void requireLength(const Hdf5File& file, const std::string& name, std::size_t ac
   requireRows(file, name, actual, expected, ParticleFile::snapshot);
 }
 
+// Rz(k * angle) x, k = -1, 0, 1.
+Vec3 rotated(const Vec3& x, int k, double angle) {
+  const double c = std::cos(k * angle), sn = std::sin(k * angle);
+  return Vec3(c * x.x() - sn * x.y(), sn * x.x() + c * x.y(), x.z());
+}
+
 }  // namespace
+
+int contactImage(const Snapshot& s, const ContactRecord& c, double sectorAngle) {
+  if (!(sectorAngle > 0.0 && sectorAngle < 2.0 * M_PI)) return 0;  // full ring: no seam
+  // The sector is wider than twice the interaction range (dem/config/configRules), so
+  // the image that touches i is the nearest of the three.
+  const Vec3& xi = s.position[c.i];
+  int best = 0;
+  double nearest = (xi - s.position[c.j]).squaredNorm();
+  for (int k : {-1, 1}) {
+    const double d = (xi - rotated(s.position[c.j], k, sectorAngle)).squaredNorm();
+    if (d < nearest) nearest = d, best = k;
+  }
+  return best;
+}
 
 void writeSnapshot(const std::string& path, const Snapshot& s, const RunConfig& config) {
   const std::size_t n = s.size();
@@ -47,6 +69,7 @@ void writeSnapshot(const std::string& path, const Snapshot& s, const RunConfig& 
     file.createGroup("/metadata");
     file.setAttribute("/metadata", "version", versionString());
     file.setAttribute("/metadata", "name", config.name);
+    file.setAttribute("/metadata", runIdAttribute, config.runId);
     file.setAttribute("/metadata", "particleDiameter", config.material.diameter);
     file.setAttribute("/metadata", "particleDensity", config.material.density);
     file.writeText("/metadata/config", config.sourceText);
@@ -64,6 +87,11 @@ void writeSnapshot(const std::string& path, const Snapshot& s, const RunConfig& 
     file.write("/contacts/branchI", column<Vec3>(c, [](const ContactRecord& r) { return r.branchI; }));
     file.write("/contacts/branchJ", column<Vec3>(c, [](const ContactRecord& r) { return r.branchJ; }));
     file.write("/contacts/overlap", column<double>(c, [](const ContactRecord& r) { return r.overlap; }));
+    // j's periodic image (format version 2): i touches Rz(image * sector angle) x_j.
+    const double angle = config.cell.sectorAngle.radians();
+    file.writeRows("/contacts/image", column<std::int32_t>(c, [&](const ContactRecord& r) {
+                     return static_cast<std::int32_t>(contactImage(s, r, angle));
+                   }), 1);
     file.close();
   });
 }
@@ -108,6 +136,18 @@ Snapshot readSnapshot(const std::string& path) {
   requireLength(file, "/contacts/branchI", branchI.size(), m);
   requireLength(file, "/contacts/branchJ", branchJ.size(), m);
   requireLength(file, "/contacts/overlap", overlap.size(), m);
+  // Version 1 files have no image codes; contactImage() recomputes them.
+  if (file.exists("/contacts/image")) {
+    const auto image = file.readDoubles("/contacts/image");
+    requireLength(file, "/contacts/image", image.size(), m);
+    for (double k : image) {
+      if (k != -1.0 && k != 0.0 && k != 1.0) {
+        throw std::runtime_error(path + ": /contacts/image holds " + std::to_string(k) +
+                                 ", expected -1, 0 or 1");
+      }
+      s.contactImage.push_back(static_cast<std::int32_t>(k));
+    }
+  }
   s.contacts.resize(m);
   for (std::size_t k = 0; k < m; ++k) {
     if (i[k] >= n || j[k] >= n) {

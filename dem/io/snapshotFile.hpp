@@ -12,7 +12,8 @@ namespace wetgran::dem::io {
 
 // Format tag and version stored in the file's root attributes.
 inline constexpr const char* snapshotFormat = "wetgran-dem-snapshot";
-inline constexpr int snapshotFormatVersion = 1;
+// 2: /contacts/image and /metadata runId (version 1 files are still read).
+inline constexpr int snapshotFormatVersion = 2;
 
 // Writes `snapshot` to `path` (replacing it atomically), with the run's configuration
 // text, the code version and the particle diameter and density as metadata.
@@ -21,6 +22,11 @@ void writeSnapshot(const std::string& path, const Snapshot& snapshot, const RunC
 // Reads a file written by writeSnapshot. Throws std::runtime_error naming `path` if the
 // file is missing, truncated, not a snapshot, or its arrays disagree in length.
 Snapshot readSnapshot(const std::string& path);
+
+// The periodic image of j that contact `c` touches: -1, 0 or +1 sector rotations about
+// z (i touches Rz(image * sectorAngle) x_j; 0 in a full ring). Stored per contact as
+// /contacts/image, since j's position and branch vector stay in j's own frame.
+int contactImage(const Snapshot& snapshot, const ContactRecord& c, double sectorAngle);
 
 }  // namespace wetgran::dem::io
 

@@ -1,5 +1,6 @@
 // Reader of fields.h5 (docs/file-formats.md): the 1-D datasets /cells/<column> of
-// equal length, and the attributes of /metadata (a group or a dataset). Names and flag
+// equal length, and the attributes of /metadata (a group or a dataset); format version
+// 2 and the version 1 files written before it (no root `format`, float counts). Names and flag
 // bits are the writer's own (common/fieldsLayout.hpp); the HDF5 layer is common/'s.
 #include <stdexcept>
 
@@ -32,6 +33,23 @@ std::string readStringAttribute(const Hdf5File& file, const char* name) {
   }
 }
 
+// Version 2 files name their format at the root; version 1 files (before issue 17)
+// carry no format attributes and are read the same way (the /cells table is unchanged).
+void requireFieldsFormat(const Hdf5File& file) {
+  if (!file.hasAttribute("/", layout::formatAttribute)) return;  // version 1
+  const std::string format = file.textAttribute("/", layout::formatAttribute);
+  if (format != layout::format) {
+    throw std::runtime_error(file.path() + ": not a fields file (root attribute 'format' is '" + format +
+                             "', expected '" + layout::format + "')");
+  }
+  const std::int64_t version = file.integerAttribute("/", layout::formatVersionAttribute);
+  if (version > layout::formatVersion) {
+    throw std::runtime_error(file.path() + ": fields format version " + std::to_string(version) +
+                             " is newer than this program reads (" + std::to_string(layout::formatVersion) +
+                             ")");
+  }
+}
+
 }  // namespace
 
 bool isHdf5File(const std::filesystem::path& file) { return common::isHdf5File(file.string()); }
@@ -39,6 +57,7 @@ bool isHdf5File(const std::filesystem::path& file) { return common::isHdf5File(f
 CellTable readCellTableHdf5(const std::filesystem::path& file) {
   const std::string fileName = file.string();
   const Hdf5File h5(fileName, Hdf5File::Mode::read);
+  requireFieldsFormat(h5);
 
   CellTable t;
   std::vector<double>* columns[] = {&t.r,  &t.z,   &t.phi, &t.gammadot, &t.tau,  &t.p,

@@ -43,6 +43,7 @@ TEST(TimeAverage, SamplesOnlyTheWindowEveryInterval) {
     const std::size_t before = avg.sampleCount();
     Snapshot s;
     s.shearTime = t;
+    s.time = 0.5 + t;  // the shear began at simulated time 0.5 s
     avg.add(s);
     EXPECT_EQ(avg.sampleCount() - before, expected ? 1u : 0u);
     if (expected) taken.push_back(t);
@@ -50,8 +51,10 @@ TEST(TimeAverage, SamplesOnlyTheWindowEveryInterval) {
   ASSERT_EQ(taken.size(), 5u);  // 1, 1.25, 1.5, 1.75, 2
   for (std::size_t k = 0; k < taken.size(); ++k) EXPECT_NEAR(taken[k], 1.0 + 0.25 * k, 1e-5);
   const Fields f = avg.evaluate();
-  EXPECT_NEAR(f.timeStart, 1.0, 1e-5);
-  EXPECT_NEAR(f.timeEnd, 2.0, 1e-5);
+  // Simulated times, with the shear start recorded (fields format version 2).
+  EXPECT_NEAR(f.timeStart, 1.5, 1e-5);
+  EXPECT_NEAR(f.timeEnd, 2.5, 1e-5);
+  EXPECT_NEAR(f.shearStartTime, 0.5, 1e-12);
 }
 
 TEST(TimeAverage, OfflineFromSnapshotFilesEqualsOnline) {

@@ -8,6 +8,8 @@ wetgran_add_test(test_io_files SOURCES test_io_files.cpp LIBS wetgran_dem)
 wetgran_add_test(test_config_presets SOURCES test_config_presets.cpp LIBS wetgran_dem)
 wetgran_add_test(test_io_schedule SOURCES test_io_schedule.cpp LIBS wetgran_dem_app)
 wetgran_add_test(test_io_coarse_grain SOURCES test_io_coarse_grain.cpp LIBS wetgran_dem_app)
+wetgran_add_test(test_run_folder SOURCES test_run_folder.cpp LIBS wetgran_dem_app)
+target_link_libraries(test_run_folder PRIVATE hdf5::hdf5)  # reads the ids with the C API
 wetgran_add_test(test_checkpoint_resume SOURCES test_checkpoint_resume.cpp LIBS wetgran_dem_app)
 # The kill -9 test runs the real command in a child process.
 add_dependencies(test_checkpoint_resume wetgran-dem)
