@@ -10,6 +10,8 @@
 #include <cmath>
 #include <filesystem>
 
+#include "common/fieldsLayout.hpp"
+#include "common/hdf5File.hpp"
 #include "dem/coarse_graining/fieldsFile.hpp"
 #include "rheology/readers/cellTable.hpp"
 #include "tests/coarse_graining/shearedRingFields.hpp"
@@ -91,6 +93,55 @@ TEST_F(FieldsToRheology, CsvCellsAgreeToTheirPrintedDigits) {
   ASSERT_TRUE(std::filesystem::exists(csv)) << "writeFields wrote no " << csv;
   const rheology::CellTable t = rheology::readCellTable(csv);
   expectSameCells(t, 1e-8);  // cells.csv prints 10 significant digits
+}
+
+// A fields file as version 1 wrote it (before issue 17): no root format attributes,
+// the contract's /cells columns and /metadata with float64 counts. wetgran-fit must
+// still read it, and read it as it reads the current (version 2) file.
+void writeVersion1(const std::string& path, const cg::Fields& f) {
+  namespace layout = fieldsLayout;
+  common::Hdf5File file(path, common::Hdf5File::Mode::create);
+  file.createGroup(layout::cellsGroup);
+  const std::vector<double>* columns[] = {&f.r, &f.z, &f.phi, &f.gammadot, &f.tau, &f.p, &f.eta, &f.I, &f.mu, &f.count};
+  for (std::size_t k = 0; k < 10; ++k) file.write(layout::in(layout::cellsGroup, layout::tableColumns[k]), *columns[k]);
+  file.write(layout::in(layout::cellsGroup, layout::cell::flags), f.flags);
+  file.createGroup(layout::metadataGroup);
+  file.setFixedTextAttribute(layout::metadataGroup, layout::metadata::version, "0.9.0");
+  file.setAttribute(layout::metadataGroup, layout::metadata::samples, static_cast<double>(f.samples));
+  file.setAttribute(layout::metadataGroup, layout::metadata::particleDiameter, f.particleDiameter);
+  file.setAttribute(layout::metadataGroup, layout::metadata::particleDensity, f.particleDensity);
+  file.close();
+}
+
+TEST_F(FieldsToRheology, Version1FilesAreStillRead) {
+  const std::string old = (dir_ / "fields_v1.h5").string();
+  writeVersion1(old, *fields_);
+  const rheology::CellTable t = rheology::readCellTable(old);
+  expectSameCells(t, 0.0);
+  EXPECT_EQ(t.particleDiameter(), fields_->particleDiameter);
+  EXPECT_EQ(t.runs[0].version, "0.9.0");
+}
+
+TEST_F(FieldsToRheology, Version2FilesNameTheirFormat) {
+  common::Hdf5File file(h5_, common::Hdf5File::Mode::read);
+  EXPECT_EQ(file.textAttribute("/", fieldsLayout::formatAttribute), "wetgran-fields");
+  EXPECT_EQ(file.integerAttribute("/", fieldsLayout::formatVersionAttribute), 2);
+}
+
+TEST_F(FieldsToRheology, AnotherFormatIsRefusedByName) {
+  const std::string other = (dir_ / "snapshot_like.h5").string();
+  {
+    common::Hdf5File file(other, common::Hdf5File::Mode::create);
+    file.setAttribute("/", "format", std::string("wetgran-dem-snapshot"));
+    file.setAttribute("/", "formatVersion", std::int64_t{2});
+    file.close();
+  }
+  try {
+    rheology::readCellTable(other);
+    FAIL() << "read a snapshot as a fields file";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(other + ": not a fields file"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -11,3 +11,4 @@ wetgran_add_test(test_coarse_graining
     test_timeAverage.cpp
     test_fieldsFile.cpp
   LIBS wetgran_coarse_graining)
+target_link_libraries(test_coarse_graining PRIVATE hdf5::hdf5)  # test_fieldsFile reads as h5py would

@@ -1,5 +1,6 @@
 // fields.h5 / fields.xdmf / cells.csv: round trip, the contract columns, bad paths.
 #include <gtest/gtest.h>
+#include <hdf5.h>
 
 #include <cmath>
 #include <filesystem>
@@ -122,6 +123,140 @@ TEST_F(FieldsFile, BadPathsAreNamed) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
   }
+}
+
+}  // namespace
+}  // namespace wetgran::dem::cg
+
+// ---- fields.h5 describes itself (issue 17 item 8), read with the plain HDF5 C API as
+// h5py or ParaView would --------------------------------------------------------------
+namespace wetgran::dem::cg {
+namespace {
+
+struct H5 {
+  explicit H5(const std::string& path) : id(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT)) {}
+  ~H5() {
+    if (id >= 0) H5Fclose(id);
+  }
+  hid_t id;
+};
+
+// The class (H5T_INTEGER, H5T_FLOAT, H5T_STRING) of attribute `name` of `object`, or -1.
+int attributeClass(hid_t file, const char* object, const char* name) {
+  if (H5Aexists_by_name(file, object, name, H5P_DEFAULT) <= 0) return -1;
+  const hid_t a = H5Aopen_by_name(file, object, name, H5P_DEFAULT, H5P_DEFAULT);
+  const hid_t t = H5Aget_type(a);
+  const int c = H5Tget_class(t);
+  H5Tclose(t);
+  H5Aclose(a);
+  return c;
+}
+
+std::string textAttribute(hid_t file, const char* object, const char* name) {
+  if (attributeClass(file, object, name) != H5T_STRING) return "(none)";
+  const hid_t a = H5Aopen_by_name(file, object, name, H5P_DEFAULT, H5P_DEFAULT);
+  const hid_t t = H5Aget_type(a);
+  std::string text(H5Tget_size(t), '\0');
+  H5Aread(a, t, text.data());
+  H5Tclose(t);
+  H5Aclose(a);
+  return text.c_str();
+}
+
+// Every dataset's path in the file.
+std::vector<std::string> datasets(hid_t file) {
+  std::vector<std::string> out;
+  H5Ovisit(
+      file, H5_INDEX_NAME, H5_ITER_NATIVE,
+      [](hid_t, const char* name, const H5O_info_t* info, void* data) -> herr_t {
+        if (info->type == H5O_TYPE_DATASET) static_cast<std::vector<std::string>*>(data)->push_back(name);
+        return 0;
+      },
+      &out);
+  return out;
+}
+
+class SelfDescribingFields : public FieldsFile {
+ protected:
+  void SetUp() override {
+    FieldsFile::SetUp();
+    RunConfig config = test::smallConfig();
+    config.name = "described";
+    config.runId = "0123456789abcdef0123456789abcdef";
+    fields_ = std::make_unique<Fields>(someFields(config));
+    fields_->timeStart = 0.31;
+    fields_->timeEnd = 0.35;
+    fields_->shearStartTime = 0.3;
+    path_ = (dir_ / "fields.h5").string();
+    writeFields(path_, *fields_, config);
+  }
+  std::unique_ptr<Fields> fields_;
+  std::string path_;
+};
+
+TEST_F(SelfDescribingFields, FormatAttributesAndMetadataLikeTheOtherFiles) {
+  const H5 f(path_);
+  ASSERT_GE(f.id, 0);
+  EXPECT_EQ(textAttribute(f.id, "/", "format"), "wetgran-fields");
+  ASSERT_EQ(attributeClass(f.id, "/", "formatVersion"), H5T_INTEGER);
+  std::int64_t version = 0;
+  const hid_t a = H5Aopen_by_name(f.id, "/", "formatVersion", H5P_DEFAULT, H5P_DEFAULT);
+  H5Aread(a, H5T_NATIVE_INT64, &version);
+  H5Aclose(a);
+  EXPECT_EQ(version, 2);
+  EXPECT_EQ(textAttribute(f.id, "/metadata", "name"), "described");
+  EXPECT_EQ(textAttribute(f.id, "/metadata", "runId"), "0123456789abcdef0123456789abcdef");
+  EXPECT_EQ(attributeClass(f.id, "/metadata", "version"), H5T_STRING);
+}
+
+TEST_F(SelfDescribingFields, EveryDatasetHasUnits) {
+  const H5 f(path_);
+  const std::vector<std::string> names = datasets(f.id);
+  EXPECT_GE(names.size(), 30u);
+  for (const std::string& name : names) {
+    EXPECT_EQ(attributeClass(f.id, name.c_str(), "units"), H5T_STRING) << name << " has no units";
+  }
+  EXPECT_EQ(textAttribute(f.id, "/cells/tau", "units"), "Pa");
+  EXPECT_EQ(textAttribute(f.id, "/cells/gammadot", "units"), "1/s");
+  EXPECT_EQ(textAttribute(f.id, "/cells/phi", "units"), "1");
+}
+
+TEST_F(SelfDescribingFields, CountsAreIntegers) {
+  const H5 f(path_);
+  EXPECT_EQ(attributeClass(f.id, "/grid", "radialCount"), H5T_INTEGER);
+  EXPECT_EQ(attributeClass(f.id, "/grid", "verticalCount"), H5T_INTEGER);
+  EXPECT_EQ(attributeClass(f.id, "/metadata", "samples"), H5T_INTEGER);
+  // ... and read back as before.
+  const Fields g = readFields(path_);
+  EXPECT_EQ(g.grid.radialCount(), fields_->grid.radialCount());
+  EXPECT_EQ(g.samples, fields_->samples);
+}
+
+TEST_F(SelfDescribingFields, TimesAreSimulatedTimeWithTheShearStart) {
+  const H5 f(path_);
+  EXPECT_EQ(attributeClass(f.id, "/metadata", "shearStartTime"), H5T_FLOAT);
+  const Fields g = readFields(path_);
+  EXPECT_EQ(g.timeEnd, 0.35);
+  EXPECT_EQ(g.shearStartTime, 0.3);
+}
+
+TEST_F(SelfDescribingFields, XdmfHasATimeStep) {
+  std::ifstream xdmf(xdmfPathFor(path_));
+  std::stringstream text;
+  text << xdmf.rdbuf();
+  // ParaView's Xdmf3 readers see a time step only in a temporal collection.
+  EXPECT_NE(text.str().find("GridType=\"Collection\" CollectionType=\"Temporal\""), std::string::npos) << text.str();
+  EXPECT_NE(text.str().find("<Time TimeType=\"Single\" Value=\"0.34999999999999998\"/>"), std::string::npos)
+      << text.str();
+}
+
+TEST_F(FieldsFile, CompanionsAreNamedAfterTheirFieldsFile) {
+  const RunConfig config = test::smallConfig();
+  writeFields((dir_ / "other.h5").string(), someFields(config), config);
+  for (const char* name : {"other.h5", "other.xdmf", "other.cells.csv", "other.shearBands.csv"})
+    EXPECT_TRUE(std::filesystem::exists(dir_ / name)) << name;
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "cells.csv"));
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "shearBands.csv"));
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <cmath>
 #include <random>
 
 #include "dem/io/snapshotFile.hpp"
@@ -157,5 +158,44 @@ TEST(SnapshotFile, FailedWriteLeavesThePreviousFileIntact) {
   broken.radius.pop_back();  // inconsistent: the writer refuses it
   EXPECT_THROW(writeSnapshot(path, broken, someConfig()), std::invalid_argument);
   EXPECT_EQ(readSnapshot(path).radius, first.radius);
+  fs::remove_all(folder);
+}
+
+// A contact across the seam of a 30 degree sector keeps j in its own frame; the file
+// says which image of j touches i (format version 2), so that x_j - x_i can be formed.
+TEST(SnapshotFile, ContactsAcrossTheSeamCarryTheImageOfJ) {
+  const fs::path folder = freshFolder("snapshot_image");
+  const double rMid = 0.035, a = 1e-3, deg = M_PI / 180.0;
+  Snapshot s;
+  const auto at = [&](double phiDeg) { return Vec3(rMid * std::cos(phiDeg * deg), rMid * std::sin(phiDeg * deg), 0.01); };
+  // i just above the face phi = 0, j just below the face phi = 30 deg, k beside i.
+  for (const Vec3& x : {at(1.0), at(29.0), at(4.0)}) {
+    s.id.push_back(s.id.size());
+    s.mobility.push_back(Mobility::free);
+    s.radius.push_back(a);
+    s.mass.push_back(1e-5);
+    s.position.push_back(x);
+    s.velocity.push_back(Vec3::Zero());
+    s.angularVelocity.push_back(Vec3::Zero());
+  }
+  ContactRecord seam;
+  seam.i = 0;
+  seam.j = 1;
+  ContactRecord inside;
+  inside.i = 0;
+  inside.j = 2;
+  ContactRecord reverse;
+  reverse.i = 1;
+  reverse.j = 0;
+  s.contacts = {seam, inside, reverse};
+  RunConfig config = someConfig();
+  config.cell.sectorAngle = Angle::fromDegrees(30.0);
+  const std::string path = (folder / "seam.h5").string();
+  writeSnapshot(path, s, config);
+  const Snapshot read = readSnapshot(path);
+  ASSERT_EQ(read.contactImage.size(), 3u);
+  EXPECT_EQ(read.contactImage[0], -1);  // j rotated by -30 deg lies at -1 deg, beside i
+  EXPECT_EQ(read.contactImage[1], 0);
+  EXPECT_EQ(read.contactImage[2], 1);
   fs::remove_all(folder);
 }
