@@ -216,10 +216,9 @@ std::string storedRunId(const fs::path& file) {
     const hid_t type = H5Aget_type(a);
     if (H5Tis_variable_str(type) > 0) {
       char* text = nullptr;
-      const hid_t mem = H5Tcopy(H5T_C_S1);
-      H5Tset_size(mem, H5T_VARIABLE);
-      H5Aread(a, mem, &text);
-      id = text ? text : "";
+      const hid_t mem = H5Tget_native_type(type, H5T_DIR_ASCEND);  // the stored UTF-8 type
+      if (H5Aread(a, mem, &text) < 0) id = "(unreadable)";
+      if (text) id = text;
       H5free_memory(text);
       H5Tclose(mem);
     } else {
