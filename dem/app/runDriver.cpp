@@ -14,6 +14,7 @@
 #include "dem/config/configWriter.hpp"
 #include "common/atomicWrite.hpp"
 #include "dem/io/checkpointFile.hpp"
+#include "dem/io/runId.hpp"
 #include "dem/experiments/splitBottom/splitBottomRheometer.hpp"
 
 namespace wetgran::dem::app {
@@ -27,14 +28,13 @@ void useThreads(RunConfig& config) {
   omp_set_num_threads(config.threads);
 }
 
-// Removes what a previous run left in `folder` (only the files a run writes).
+// Removes what a previous run left in `folder` (only the files a run writes: the
+// fields file with every companion cg::writeFields puts beside it).
 void clearRunFolder(const RunFolder& folder) {
-  for (const fs::path& p : {folder.config(), folder.checkpoint(), folder.log(), folder.fields(),
-                            fs::path(cg::xdmfPathFor(folder.fields().string())),
-                            fs::path(cg::csvPathFor(folder.fields().string())),
-                            folder.root / "particles.pvd"}) {
+  for (const fs::path& p : {folder.config(), folder.checkpoint(), folder.log(), folder.root / "particles.pvd"}) {
     fs::remove(p);
   }
+  for (const std::string& p : cg::fieldsFilesFor(folder.fields().string())) fs::remove(p);
   fs::remove_all(folder.root / "particles");
   fs::remove_all(folder.snapshots());
 }
@@ -67,6 +67,7 @@ RunOutcome startRun(RunConfig config, const std::string& folderPath, const Drive
   // The text of config.toml and of every output's metadata records the thread count
   // used; it is written from the values, which it reads back to (what resume reads).
   config = withResolvedText(config);
+  config.runId = io::newRunId();  // every file of the run carries it (dem/io/runId.hpp)
   requireMemoryFor(config);  // before anything is allocated: refused with the estimate
   // Build the cell before touching the folder: a start that fails here (no particles
   // fit, no memory) leaves the folder, and an old run in it, as they were.
@@ -76,7 +77,8 @@ RunOutcome startRun(RunConfig config, const std::string& folderPath, const Drive
   try {
     if (options.overwrite) clearRunFolder(folder);
     fs::create_directories(folder.root);
-    common::writeTextAtomically(folder.config().string(), config.sourceText);
+    common::writeTextAtomically(folder.config().string(),
+                                io::runIdComment(config.runId) + config.sourceText);
     loop = std::make_unique<RunLoop>(config, folder, options, std::move(sim));
   } catch (...) {
     undoStart(folder, existed);
@@ -96,6 +98,11 @@ RunOutcome resumeRun(const std::string& folderPath, const DriverOptions& options
   // config.toml cannot silently change the continued trajectory.
   RunConfig config = configFromText(checkpoint.configText, folder.checkpoint().string() + ":/metadata/config");
   config.sourceFile = folder.config().string();
+  config.runId = checkpoint.runId;  // resume keeps the run's id
+  const std::string configId = io::runIdOfConfigFile(folder.config().string());
+  if (!configId.empty()) {
+    io::requireSameRun(folder.config().string(), configId, folder.checkpoint().string(), checkpoint.runId);
+  }
   useThreads(config);
   requireMemoryFor(config);
   if (checkpoint.state.phase == Phase::done) {
