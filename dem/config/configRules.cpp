@@ -73,7 +73,7 @@ constexpr double maxStepCount = 1e15;
 void stepCountRule(Rules& r, double timeStep) {
   const RunConfig& c = r.c;
   // The fill lasts a free fall from its top, at most the grid height (1.25 fill heights).
-  const double fill = std::sqrt(2.0 * cg::gridHeightFactor * c.cell.fillHeight / 9.81);
+  const double fill = std::sqrt(2.0 * averagingGridHeightFactor * c.cell.fillHeight / 9.81);
   const double steps = (fill + c.protocol.maxSettleTime + c.protocol.shearDuration) / timeStep;
   r.require(steps <= maxStepCount, "protocol.time_step_s",
             r.shown("protocol.time_step_s") + " is too small: the fill, " +
