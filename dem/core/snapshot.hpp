@@ -16,10 +16,10 @@ namespace wetgran::dem {
 struct ContactRecord {
   std::uint32_t i = 0;  // particle indices into Snapshot's arrays
   std::uint32_t j = 0;
-  Vec3 force;            // total force on i from j: normal + tangential + capillary (Eq. 6)
-  Vec3 capillaryForce;   // the capillary part of `force` alone (Eq. 11)
-  Vec3 branchI;          // l_ij: from the centre of i to the contact point
-  Vec3 branchJ;          // l_ji: from the centre of j to the contact point
+  Vec3 force = Vec3::Zero();            // total force on i from j: normal + tangential + capillary (Eq. 6)
+  Vec3 capillaryForce = Vec3::Zero();   // the capillary part of `force` alone (Eq. 11)
+  Vec3 branchI = Vec3::Zero();          // l_ij: from the centre of i to the contact point
+  Vec3 branchJ = Vec3::Zero();          // l_ji: from the centre of j to the contact point
   double overlap = 0.0;  // delta (Eq. 7); negative = bridge gap s = -delta
 };
 

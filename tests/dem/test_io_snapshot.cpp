@@ -184,16 +184,15 @@ TEST(SnapshotFile, ContactsAcrossTheSeamCarryTheImageOfJ) {
     s.velocity.push_back(Vec3::Zero());
     s.angularVelocity.push_back(Vec3::Zero());
   }
-  ContactRecord seam;
-  seam.i = 0;
-  seam.j = 1;
-  ContactRecord inside;
-  inside.i = 0;
-  inside.j = 2;
-  ContactRecord reverse;
-  reverse.i = 1;
-  reverse.j = 0;
-  s.contacts = {seam, inside, reverse};
+  // Finite records (Eigen leaves vectors uninitialised; the reader refuses non-finite ones).
+  const auto record = [](std::uint32_t i, std::uint32_t j) {
+    ContactRecord c;
+    c.i = i;
+    c.j = j;
+    c.force = c.capillaryForce = c.branchI = c.branchJ = Vec3::Zero();
+    return c;
+  };
+  s.contacts = {record(0, 1), record(0, 2), record(1, 0)};
   RunConfig config = someConfig();
   config.cell.sectorAngle = Angle::fromDegrees(30.0);
   const std::string path = (folder / "seam.h5").string();
