@@ -26,6 +26,24 @@ set(WETGRAN_OPENFOAM "AUTO" CACHE STRING "Build foam_solver/ against OpenFOAM v1
 set_property(CACHE WETGRAN_OPENFOAM PROPERTY STRINGS AUTO ON OFF)
 
 add_compile_options(-Wall -Wextra -fno-math-errno)
+
+# Reliability builds (docs/testing.md, scripts/sanitizers.sh), each in its own folder.
+# WETGRAN_SANITIZE: AddressSanitizer + UndefinedBehaviorSanitizer on all our code; any
+# finding aborts the test. WETGRAN_FUZZ (clang only): libFuzzer targets of the readers
+# in tests/fuzz/ (ctest label `fuzz`); the libraries get coverage instrumentation.
+option(WETGRAN_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(WETGRAN_FUZZ "Build the libFuzzer targets of tests/fuzz (clang)" OFF)
+if(WETGRAN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(WETGRAN_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "WETGRAN_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 if(WETGRAN_NATIVE)
   add_compile_options(-march=native)
   add_compile_definitions(WETGRAN_NATIVE_BUILD)
@@ -62,6 +80,9 @@ if(WETGRAN_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_subdirectory(tests)
+  if(WETGRAN_FUZZ)
+    add_subdirectory(tests/fuzz)
+  endif()
 endif()
 
 if(WETGRAN_BUILD_BENCH)

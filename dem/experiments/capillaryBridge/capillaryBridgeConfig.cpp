@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <functional>
 #include <sstream>
+#include <string_view>
 #include <toml++/toml.h>
 #include <vector>
 
@@ -98,9 +99,10 @@ CapillaryValidationSetup loadCapillaryValidation(const std::string& path) {
   const toml::table* table = root["capillary_validation"].as_table();
   if (!table) return setup;
   for (const auto& [name, node] : *table) {
-    const std::string key = "capillary_validation." + std::string(name.str());
+    const std::string_view keyName = name.str();  // C++17: a lambda cannot capture a structured binding (clang)
+    const std::string key = "capillary_validation." + std::string(keyName);
     const auto numeric = std::find_if(numberKeys().begin(), numberKeys().end(),
-                                      [&](const NumberKey& k) { return name.str() == k.name; });
+                                      [&](const NumberKey& k) { return keyName == k.name; });
     if (numeric != numberKeys().end()) {
       const double value = number(path, key, node, numeric->min, numeric->max, numeric->angle, numeric->unit);
       // Degrees become radians here, once (theta_deg * pi / 180, the engine's form).
