@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <hdf5.h>
+
 #include "common/hdf5File.hpp"
 
 namespace fs = std::filesystem;
@@ -89,4 +91,44 @@ TEST(Hdf5File, ErrorsNameTheShownFileAndTheDataset) {
   EXPECT_THROW(Hdf5File(scratch("text.h5").string(), Hdf5File::Mode::read), std::runtime_error);
   EXPECT_THROW(Hdf5File(scratch("none.h5").string(), Hdf5File::Mode::read), std::runtime_error);
   fs::remove(scratch("text.h5"));
+}
+
+// A damaged file can claim any extent: 2^40 rows of a dataset that stores nothing
+// would ask for 8 TB (std::bad_alloc, or an out-of-memory kill), and (2^61 + 1) rows of
+// three doubles wrap rows * 3 * 8 around to 24 bytes, a buffer H5Dread then overruns
+// (found by fuzz_fields_h5, tests/fuzz). Both are refused as corrupt, naming the dataset.
+TEST(Hdf5File, ExtentLargerThanTheStoredBytesIsRefused) {
+  const std::string path = scratch("claims.h5").string();
+  {
+    const hid_t file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    ASSERT_GE(file, 0);
+    auto unwritten = [&](const char* name, std::vector<hsize_t> dims) {
+      std::vector<hsize_t> chunk(dims.size(), 1);
+      chunk[0] = 1024;
+      const hid_t space = H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr);
+      const hid_t plist = H5Pcreate(H5P_DATASET_CREATE);
+      H5Pset_chunk(plist, static_cast<int>(chunk.size()), chunk.data());
+      const hid_t set = H5Dcreate2(file, name, H5T_IEEE_F64LE, space, H5P_DEFAULT, plist, H5P_DEFAULT);
+      EXPECT_GE(set, 0) << name;
+      H5Dclose(set);
+      H5Pclose(plist);
+      H5Sclose(space);
+    };
+    unwritten("/huge", {hsize_t(1) << 40});
+    unwritten("/wraps", {(hsize_t(1) << 61) + 1, 3});
+    H5Fclose(file);
+  }
+  const Hdf5File f(path, Hdf5File::Mode::read, "fields.h5");
+  for (const char* name : {"/huge", "/wraps"}) {
+    try {
+      if (std::string(name) == "/huge") f.readDoubles(name);
+      else f.readVec3(name);
+      ADD_FAILURE() << name << " was read";
+    } catch (const std::runtime_error& e) {
+      const std::string what = e.what();
+      EXPECT_EQ(what.rfind("fields.h5: dataset '" + std::string(name) + "' claims ", 0), 0u) << what;
+      EXPECT_NE(what.find("corrupt"), std::string::npos) << what;
+    }
+  }
+  fs::remove(path);
 }
