@@ -1,7 +1,7 @@
 // libFuzzer target: the checkpoint reader (dem/io/checkpointFile, through
 // common/hdf5File). The bytes are written to a temporary file and opened as
 // `wetgran-dem resume` would. Findings inside HDF5's own C library are upstream's and
-// are suppressed (tests/fuzz/hdf5.*.supp); ours must not crash. Seed: a tiny
+// are set aside (tests/fuzz/runFuzz.sh); ours must not crash. Seed: a tiny
 // checkpoint written by fuzz_make_seeds. docs/testing.md.
 #include <cstddef>
 #include <cstdint>

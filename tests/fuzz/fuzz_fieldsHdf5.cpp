@@ -1,7 +1,7 @@
 // libFuzzer target: the cell-table reader of fields.h5 (rheology/readers/cellTableHdf5,
 // through common/hdf5File). The bytes are written to a temporary file and opened like
 // a user's file. Findings inside HDF5's own C library are upstream's and are
-// suppressed (tests/fuzz/hdf5.*.supp); ours must not crash. Seed: a tiny fields.h5
+// set aside (tests/fuzz/runFuzz.sh); ours must not crash. Seed: a tiny fields.h5
 // written by fuzz_make_seeds. docs/testing.md.
 #include <cstddef>
 #include <cstdint>
