@@ -170,13 +170,14 @@ void Hdf5File::writeText(const std::string& name, const std::string& text) {
   }
 }
 
+namespace {
 // A damaged file can claim any extent (up to 2^64 rows): allocating it would end in
 // std::bad_alloc, or, where rows * columns * size wraps around, in a buffer too small
 // for what H5Dread writes. The values must fit in what the file stores for the
 // dataset: its bytes as written, or at most deflate's 1032:1 more where it is
 // compressed (a filter pipeline), so a claim beyond that is a corrupt file.
-void Hdf5File::checkClaimedSize(const std::string& name, std::int64_t set, std::size_t rows,
-                                std::size_t columns) const {
+// Returns the message for such a claim, empty if the extent fits.
+std::string claimedSizeError(const std::string& name, hid_t set, std::size_t rows, std::size_t columns) {
   Handle fileType(H5Dget_type(set));
   Handle creation(H5Dget_create_plist(set));
   const std::size_t typeSize = fileType.valid() ? H5Tget_size(fileType.get()) : 0;
@@ -184,13 +185,15 @@ void Hdf5File::checkClaimedSize(const std::string& name, std::int64_t set, std::
   const std::uint64_t stored = H5Dget_storage_size(set);
   const std::uint64_t limit = filtered ? stored * 1032 : stored;
   const std::uint64_t maxValues = typeSize == 0 ? 0 : limit / typeSize;
-  if (rows == 0) return;
+  if (rows == 0) return {};
   if (typeSize == 0 || columns > maxValues || rows > maxValues / columns ||
       rows * columns > std::numeric_limits<std::size_t>::max() / 16) {
-    fail("dataset '" + name + "' claims " + std::to_string(rows) + " x " + std::to_string(columns) +
-         " values but the file stores " + std::to_string(stored) + " bytes for it (truncated or corrupt file)");
+    return "dataset '" + name + "' claims " + std::to_string(rows) + " x " + std::to_string(columns) +
+         " values but the file stores " + std::to_string(stored) + " bytes for it (truncated or corrupt file)";
   }
+  return {};
 }
+}  // namespace
 
 std::size_t Hdf5File::readRaw(const std::string& name, std::int64_t type, std::size_t columns,
                               std::vector<unsigned char>& bytes, std::size_t elementSize) const {
@@ -208,7 +211,8 @@ std::size_t Hdf5File::readRaw(const std::string& name, std::int64_t type, std::s
          std::to_string(columns));
   }
   const std::size_t rows = dims[0];
-  checkClaimedSize(name, set.get(), rows, columns);
+  const std::string claim = claimedSizeError(name, set.get(), rows, columns);
+  if (!claim.empty()) fail(claim);
   bytes.resize(rows * columns * elementSize);
   if (rows > 0 && H5Dread(set.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data()) < 0) {
     fail("cannot read dataset '" + name + "' (truncated or corrupt file)");

@@ -77,9 +77,6 @@ class Hdf5File {
                 const void* data, std::size_t rows, std::size_t columns);
   std::size_t readRaw(const std::string& name, std::int64_t type, std::size_t columns,
                       std::vector<unsigned char>& bytes, std::size_t elementSize) const;
-  // Refuses an extent larger than the dataset's stored bytes can hold (a damaged file).
-  void checkClaimedSize(const std::string& name, std::int64_t set, std::size_t rows,
-                        std::size_t columns) const;
   void writeAttribute(const std::string& object, const std::string& name, std::int64_t fileType,
                       std::int64_t memoryType, const void* value);
   [[noreturn]] void fail(const std::string& what) const;
