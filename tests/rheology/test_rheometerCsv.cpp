@@ -128,7 +128,10 @@ TEST(RheometerCsv, MalformedRowsNameTheirLine) {
 
 TEST(RheometerCsv, GarbageFiles) {
   TempFolder dir;
-  std::string e = errorOf(dir.write("g1.csv", std::string("\x89HDF\r\n\x1a\n\0\0\x01garbage", 20)));
+  // The HDF5 signature, two NULs and text: 18 bytes (a length of 20 read past the
+  // literal, found by the ASan build, scripts/sanitizers.sh).
+  const char binary[] = "\x89HDF\r\n\x1a\n\0\0\x01garbage";
+  std::string e = errorOf(dir.write("g1.csv", std::string(binary, sizeof binary - 1)));
   EXPECT_TRUE(contains(e, "not a text CSV file")) << e;
   e = errorOf(dir.write("g2.csv", "Lorem ipsum dolor sit amet\nconsectetur adipiscing elit\n"));
   EXPECT_TRUE(contains(e, "unknown column")) << e;
