@@ -15,7 +15,7 @@
 
 namespace wetgran::dem::app {
 
-// Bytes per particle, measured: the engine's own count (DemSystem::memoryBytes(): particle
+// Bytes per particle, measured: the engine's own count (DemEngine::memoryBytes(): particle
 // arrays, neighbour list, histories) is 355 B per particle on the peer slab
 // (docs/performance.md), plus the list's slack and the output buffers.
 inline constexpr double bytesPerParticle = 400.0;
