@@ -256,7 +256,8 @@ std::vector<RuleViolation> ruleViolations(const RunConfig& config, const KeyOrig
 }
 
 std::vector<RuleViolation> cellRuleViolations(const RunConfig& config, const std::string& file) {
-  Rules rules(config, {}, file);
+  const KeyOrigins none;  // Rules keeps a reference: it must outlive them
+  Rules rules(config, none, file);
   cellRules(rules, radiiRules(rules));
   return std::move(rules.violations);
 }
