@@ -8,7 +8,7 @@
 # oom-*, slow-unit-*): replay it with `TARGET FILE`. A finding inside HDF5's own C
 # library (classifyFinding.sh) is upstream's: its input and report are kept as
 # WORK_FOLDER/upstream-*, and fuzzing goes on for the time left. LeakSanitizer
-# ignores memory allocated inside libhdf5 (hdf5.lsan.supp).
+# ignores memory allocated inside libhdf5 (hdf5.lsan.supp). WETGRAN_FUZZ_SEED: see below.
 set -euo pipefail
 target=$1 seconds=$2 work=$3
 shift 3
@@ -30,7 +30,9 @@ while :; do
   [ "$left" -gt 0 ] || break
   log="$work/last.log"
   before=$(ls "$work" | grep -E '^(crash|leak|timeout|oom|slow-unit)-' || true)
-  if "$target" -max_total_time="$left" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
+  # WETGRAN_FUZZ_SEED fixes libFuzzer's mutation sequence (CI: a reproducible run);
+  # 0, the default, is a new random sequence each time (local fuzzing).
+  if "$target" -seed="${WETGRAN_FUZZ_SEED:-0}" -max_total_time="$left" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
        -print_final_stats=1 -artifact_prefix="$work/" "$work/corpus" > "$log" 2>&1; then
     tail -n 8 "$log"
     break
