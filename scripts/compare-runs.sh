@@ -17,8 +17,8 @@ done
 n=0
 for ds in $(h5ls -r "$a/fields.h5" | awk '$2 == "Dataset" {print $1}'); do
   n=$((n + 1))
-  # The values alone, to 17 significant digits (exact for doubles); the dtype may differ.
-  values() { h5dump -m '%.17g' -y -w 0 -d "$ds" "$1" | sed -n '/DATA {/,/^ *}/p'; }
+  # The values alone (-A 0: no attributes), to 17 significant digits (exact for doubles).
+  values() { h5dump -A 0 -m '%.17g' -y -w 0 -d "$ds" "$1" | sed -n '/DATA {/,/^ *}/p'; }
   if ! cmp -s <(values "$a/fields.h5") <(values "$b/fields.h5"); then echo "fields.h5 $ds: DIFFERS"; status=1; fi
 done
 [ $status -eq 0 ] && echo "fields.h5: all $n datasets identical" && echo IDENTICAL
