@@ -13,6 +13,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "fitCommand.hpp"
 #include "foamDictionaryParser.hpp"
 #include "hdf5Fixture.hpp"
 #include "rheology/plots/svgPlot.hpp"
@@ -21,33 +22,12 @@
 #include "tempFolder.hpp"
 
 using namespace wetgran::rheology;
+using fixtures::slurp;
 using fixtures::TempFolder;
+using fixtures::wetgranFit;
+using fixtures::CommandRun;
 
 namespace {
-
-struct Outcome {
-  int status = 0;
-  std::string output;
-};
-
-Outcome fit(const std::string& args, const std::filesystem::path& log) {
-  const std::string cmd = std::string(WETGRAN_FIT_EXE) + " " + args + " > " + log.string() + " 2>&1";
-  const int raw = std::system(cmd.c_str());
-  Outcome r;
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  std::ifstream in(log);
-  std::stringstream s;
-  s << in.rdbuf();
-  r.output = s.str();
-  return r;
-}
-
-std::string slurp(const std::filesystem::path& f) {
-  std::ifstream in(f);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 
 // One cell of a clean mu(I) table replaced by `tau`, `p` (and the columns made from them).
@@ -64,7 +44,7 @@ void expectRefused(const CellTable& t, const std::string& command, const std::st
   const auto file = dir.path() / "fields.h5";
   fixtures::writeCellTableHdf5(file, t);
   const auto out = dir.path() / "out";
-  const Outcome r = fit(command + " " + file.string() + " -o " + out.string(), dir.path() / "log");
+  const CommandRun r = wetgranFit(command + " " + file.string() + " -o " + out.string(), dir.path() / "log");
   EXPECT_NE(r.status, 0) << r.output;
   EXPECT_NE(r.output.find(file.string() + ": cell 17"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find(what), std::string::npos) << r.output;
@@ -98,13 +78,13 @@ TEST(FitRefusals, NegativeCohesionFailsUnlessClamped) {
   const std::string common = file.string() + " --min-strain-rate-fraction 0 -o ";
   for (const char* command : {"muI", "friction"}) {
     const auto out = dir.path() / (std::string(command) + "_out");
-    const Outcome refused = fit(std::string(command) + " " + common + out.string(), dir.path() / "log");
+    const CommandRun refused = wetgranFit(std::string(command) + " " + common + out.string(), dir.path() / "log");
     EXPECT_NE(refused.status, 0) << refused.output;
     EXPECT_NE(refused.output.find("flowRule not written"), std::string::npos) << refused.output;
     EXPECT_NE(refused.output.find("needs c >= 0 [Pa]"), std::string::npos) << refused.output;
     EXPECT_FALSE(std::filesystem::exists(out / "flowRule"));
 
-    const Outcome clamped = fit(std::string(command) + " " + common + out.string() + " --clamp-cohesion", dir.path() / "log");
+    const CommandRun clamped = wetgranFit(std::string(command) + " " + common + out.string() + " --clamp-cohesion", dir.path() / "log");
     ASSERT_EQ(clamped.status, 0) << clamped.output;
     EXPECT_NE(clamped.output.find("written as c = 0 (--clamp-cohesion)"), std::string::npos) << clamped.output;
     const auto root = fixtures::parseFoamDictionary(slurp(out / "flowRule"));
@@ -130,7 +110,7 @@ TEST(FitRefusals, PlotsOfHugeTablesAreDecimated) {
   const auto file = dir.path() / "fields.h5";
   fixtures::writeCellTableHdf5(file, fixtures::muICells({}, 200000, 0.01, 3));
   const auto out = dir.path() / "out";
-  const Outcome r = fit("friction " + file.string() + " --min-strain-rate-fraction 0 -o " + out.string(), dir.path() / "log");
+  const CommandRun r = wetgranFit("friction " + file.string() + " --min-strain-rate-fraction 0 -o " + out.string(), dir.path() / "log");
   ASSERT_EQ(r.status, 0) << r.output;
   std::size_t svgs = 0;
   for (const auto& entry : std::filesystem::recursive_directory_iterator(out)) {

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "fitCommand.hpp"
 #include "foamDictionaryParser.hpp"
 #include "hdf5Fixture.hpp"
 #include "rheology/writers/flowRuleJson.hpp"
@@ -13,30 +14,12 @@
 #include "tempFolder.hpp"
 
 using namespace wetgran::rheology;
+using fixtures::CommandRun;
+using fixtures::slurp;
 using fixtures::TempFolder;
+using fixtures::wetgranFit;
 
 namespace {
-struct CommandRun {
-  int status = 0;
-  std::string output;
-};
-CommandRun wetgranFit(const std::string& args, const std::filesystem::path& log) {
-  const std::string cmd = std::string(WETGRAN_FIT_EXE) + " " + args + " > " + log.string() + " 2>&1";
-  CommandRun r;
-  const int raw = std::system(cmd.c_str());
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  std::ifstream in(log);
-  std::stringstream s;
-  s << in.rdbuf();
-  r.output = s.str();
-  return r;
-}
-std::string slurp(const std::filesystem::path& f) {
-  std::ifstream in(f);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 std::string sourceDir() {
   const char* dir = std::getenv("WETGRAN_SOURCE_DIR");
   return dir ? dir : ".";
