@@ -51,6 +51,14 @@ void requireModelAccepts(const Coeffs& coeffs, const std::string& file, const Fi
   throw std::runtime_error(message);
 }
 
+// The warnings of the fit a dictionary is written from (an ill-posed law: alpha > 1),
+// as lines of its header, so that whoever runs the case reads them there too.
+std::string warningLines(const FitResult& fit) {
+  std::string lines;
+  for (const std::string& w : flowRuleWarnings(fit)) lines += "\nWARNING: " + w;
+  return lines;
+}
+
 }  // namespace
 
 void runMuI(const CommonOptions& o, const MuIOptions& m) {
@@ -155,11 +163,11 @@ void runPowerLaw(const CommonOptions& o, const PowerLawOptions& pl) {
       coeffs.gammaDotRef = pl.reference;
       coeffs.fit = &rate;
     }
-    requireModelAccepts(coeffs, (o.output / (groups == 1 ? "flowRule" : "flowRule_pe" + levelName(in.levels[g].pe))).string(),
-                        coeffs.fit);
     const std::string name = groups == 1 ? "flowRule" : "flowRule_pe" + levelName(in.levels[g].pe);
+    requireModelAccepts(coeffs, (o.output / name).string(), coeffs.fit);
     common::writeTextAtomically(o.output / name, flowRuleDictionary(std::nullopt, coeffs, provenance(o, in) +
-                                                                (rate.note.empty() ? "" : "\n" + rate.note)), common::MissingFolder::create);
+                                                                (rate.note.empty() ? "" : "\n" + rate.note) +
+                                                                warningLines(*coeffs.fit)), common::MissingFolder::create);
     nlohmann::json rateJson = fitToJson(rate), iJson = haveI ? fitToJson(inI) : nlohmann::json();
     (inIForm ? iJson : rateJson)["flowRuleFile"] = name;
     if (in.rheometer) rateJson["pe"] = iJson["pe"] = in.levels[g].pe;
@@ -210,14 +218,17 @@ void runTable(const CommonOptions& o, const MuTableOptions& t) {
   const Inputs in = load(o);
   requireCells(in, "table");
   const MuTable table = binMuTable(in.points, t);
-  common::writeTextAtomically(o.output / "muTable",
-                      muTableDictionary(table, provenance(o, in) +
-                                                   "\nI and mu from DEM cells: set strainRateFactor " +
-                                                   shortNumber(o.cellsStrainRateFactor) +
-                                                   " in granularTableCoeffs (paper Eq. 16 has the 1/2)"), common::MissingFolder::create);
+  // The table carries the strain rate its I was computed with (DEM cells: 0.5, paper
+  // Eq. 16 has the 1/2); granularTable takes it from the table, so that a case's default
+  // cannot put I off by a factor 2 (docs/foam-solver.md).
+  const std::optional<double> factor = strainRateFactor(o, in);
+  common::writeTextAtomically(o.output / "muTable", muTableDictionary(table, factor, provenance(o, in)),
+                              common::MissingFolder::create);
   nlohmann::json j = document(o, in);
   j["muTable"] = muTableToJson(table);
+  if (factor) j["muTable"]["strainRateFactor"] = *factor;
   Report r;
+  r.warnings = muTableWarnings(table);
   r.title = "tabulated flow rule mu(I, p)";
   r.outputs = {"muTable"};
   SvgPlot plot("mu = |tau|/p of the cells and the table rows", "I [-]", "|tau|/p [-]", true, false);

@@ -17,17 +17,6 @@ namespace {
 constexpr double kRheometerGrainDiameter = 1.8e-4;
 constexpr double kRheometerBulkDensity = 1400.0;
 
-// The ranges foam_solver's models accept (docs/file-formats.md), checked by each law's
-// flow-rule row: a fit outside them is reported (stderr and report), and the flowRule is
-// still written, so that the user sees the numbers; the case would stop at start-up
-// naming the key.
-std::vector<std::string> rangeWarnings(const FitResult& f) {
-  std::vector<std::string> w;
-  const FlowRule* rule = findFlowRule(f);
-  if (rule && rule->rangeWarnings) rule->rangeWarnings(f, w);
-  return w;
-}
-
 }  // namespace
 
 Inputs load(const CommonOptions& o) {
@@ -135,8 +124,12 @@ void finish(const CommonOptions& o, const Inputs& in, Report report, const nlohm
   report.inputs = in.files;
   report.selection = in.selection;
   report.outputs.push_back(jsonName);
+  // The ranges foam_solver's models accept and the ill-posed laws (docs/rheology.md),
+  // checked by each law's flow-rule row: reported on stderr and in the report; the
+  // flowRule is still written (with the warning in its header), so that the user sees
+  // the numbers.
   for (const auto& f : report.fits) {
-    for (const auto& w : rangeWarnings(f)) report.warnings.push_back(w);
+    for (const auto& w : flowRuleWarnings(f)) report.warnings.push_back(w);
   }
   for (const auto& w : report.warnings) std::cerr << "wetgran-fit: warning: " << w << "\n";
   writeReport(o.output, report);

@@ -28,6 +28,13 @@ const FlowRule* findFlowRule(const FitResult& fit) {
   return nullptr;
 }
 
+std::vector<std::string> flowRuleWarnings(const FitResult& fit) {
+  std::vector<std::string> w;
+  const FlowRule* rule = findFlowRule(fit);
+  if (rule && rule->rangeWarnings) rule->rangeWarnings(fit, w);
+  return w;
+}
+
 std::string compactNumber(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.4g", v);

@@ -20,7 +20,8 @@ struct FlowRule {
   double (*shearStress)(const FitResult& fit, double p) = nullptr;
   // What the legend adds after the curve's name (its parameters), "" for nothing.
   std::string (*curveLabel)(const FitResult& fit) = nullptr;
-  // The ranges foam_solver's model accepts: one warning per value outside them.
+  // One warning per fitted value outside the ranges foam_solver's model accepts, or
+  // that makes the law ill-posed (a shear stress falling with the strain rate).
   void (*rangeWarnings)(const FitResult& fit, std::vector<std::string>& warnings) = nullptr;
 };
 
@@ -30,6 +31,10 @@ const std::vector<FlowRule>& flowRules();
 // The row of `fit.law`, or nullptr for a fit of no known law (it gets no curve and no
 // range check).
 const FlowRule* findFlowRule(const FitResult& fit);
+
+// The warnings of `fit`'s row (none for a fit of no known law): what the command
+// prints, the report lists and the dictionary written from the fit carries.
+std::vector<std::string> flowRuleWarnings(const FitResult& fit);
 
 // Shared by the rows' hooks: "%.4g", the report's number format, and the check that a
 // fitted cohesion c, where the law has one, is not negative.

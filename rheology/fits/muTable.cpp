@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
+
+#include "rheology/fits/flowRules.hpp"
 
 namespace wetgran::rheology {
 
@@ -91,6 +94,36 @@ MuTable binMuTable(const FlowPoints& pts, const MuTableOptions& o) {
     for (std::size_t b = 0; b < nI; ++b) t.filled(a, b) = rowFilled[a][b];
   }
   return t;
+}
+
+std::vector<std::string> muTableWarnings(const MuTable& t) {
+  std::size_t falling = 0, steps = 0;
+  double worstAlpha = -std::numeric_limits<double>::infinity();
+  Eigen::Index worstRow = 0, worstColumn = 0;
+  for (Eigen::Index a = 0; a < t.mu.rows(); ++a) {
+    for (Eigen::Index b = 0; b + 1 < t.mu.cols(); ++b, ++steps) {
+      const double mu0 = t.mu(a, b), mu1 = t.mu(a, b + 1);
+      if (!(mu1 < mu0)) continue;
+      ++falling;
+      // mu falling to 0 is the steepest of all
+      const double alpha = mu1 > 0.0 ? 1.0 - std::log(mu1 / mu0) / std::log(t.I[b + 1] / t.I[b])
+                                     : std::numeric_limits<double>::infinity();
+      if (alpha > worstAlpha) {
+        worstAlpha = alpha;
+        worstRow = a;
+        worstColumn = b;
+      }
+    }
+  }
+  if (falling == 0) return {};
+  const Eigen::Index a = worstRow, b = worstColumn;
+  return {"muTable: mu = |tau|/p falls with I in " + std::to_string(falling) + " of " + std::to_string(steps) +
+          " steps between neighbouring I bins (steepest at p = " + compactNumber(t.p[a]) + " Pa, from mu = " +
+          compactNumber(t.mu(a, b)) + " at I = " + compactNumber(t.I[b]) + " to " + compactNumber(t.mu(a, b + 1)) +
+          " at I = " + compactNumber(t.I[b + 1]) + ": local alpha = 1 - dln(mu)/dln(I) = " + compactNumber(worstAlpha) +
+          "). There the shear stress falls as the strain rate rises, as for a power law with alpha > 1 (paper Eq. 2): "
+          "ill-posed as a continuum model, a shear band narrows to one cell in OpenFOAM. Where it is noise, fewer "
+          "--I-bins or a larger --min-bin-count smooth it"};
 }
 
 }  // namespace wetgran::rheology

@@ -8,6 +8,7 @@
 // copy says which bins were filled and how many cells each holds.
 #include <Eigen/Core>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "rheology/fits/pointSelection.hpp"
@@ -34,5 +35,12 @@ struct MuTable {
 
 // Throws std::invalid_argument if the options are inconsistent or no bin has enough cells.
 MuTable binMuTable(const FlowPoints& points, const MuTableOptions& options = {});
+
+// At fixed p, tau = mu p falls with the strain rate where mu falls with I: the table's
+// local power-law index alpha = 1 - d ln mu / d ln I is > 1 there, and the rule is
+// ill-posed as a continuum model (as a power law with alpha > 1, paper Eq. 2; see
+// stressFallsWithRateWarning). One warning (empty: none) with the number of such steps
+// between neighbouring I bins and the steepest; granularTable checks the same.
+std::vector<std::string> muTableWarnings(const MuTable& table);
 
 }  // namespace wetgran::rheology

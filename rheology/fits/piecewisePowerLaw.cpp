@@ -9,6 +9,7 @@
 
 #include "rheology/fits/linearLeastSquares.hpp"
 #include "rheology/fits/nonlinearLeastSquares.hpp"
+#include "rheology/fits/powerLaw.hpp"
 
 namespace wetgran::rheology {
 namespace {
@@ -213,11 +214,28 @@ double piecewisePowerLaw(const FitResult& fit, double x) {
 
 namespace {
 double piecewiseViscosity(const FitResult& f, double x) { return piecewisePowerLaw(f, x); }
+
+// No foam_solver model reads it (JSON and report only), so no range check; but each
+// segment with alpha_k > 1 has a shear stress falling with the rate (the paper's dry
+// sand: 1.1, 1.7, 1.2), said with the x range of that segment.
+void piecewiseWarnings(const FitResult& f, std::vector<std::string>& w) {
+  const std::string x = xName(f) == "IRef" ? "I" : "gammadot";
+  const std::string unit = x == "I" ? "" : " 1/s";
+  for (std::size_t seg = 1; hasParameter(f, ("alpha" + std::to_string(seg)).c_str()); ++seg) {
+    const std::string below = "break" + std::to_string(seg - 1), above = "break" + std::to_string(seg);
+    const bool hasBelow = seg > 1, hasAbove = hasParameter(f, above.c_str());
+    const std::string where = !hasBelow && !hasAbove ? ""
+                              : !hasBelow            ? x + " < " + compactNumber(f.value(above)) + unit
+                              : !hasAbove            ? x + " > " + compactNumber(f.value(below)) + unit
+                                                     : compactNumber(f.value(below)) + " < " + x + " < " +
+                                                           compactNumber(f.value(above)) + unit;
+    stressFallsWithRateWarning(f, "alpha" + std::to_string(seg), where, w);
+  }
+}
 }  // namespace
 
-// No foam_solver model reads it (JSON and report only), so no range check.
 const FlowRule piecewisePowerLawFlowRule{"piecewisePowerLaw",
                                          "eta = K_k x^-alpha_k between fitted break points (paper section 2)",
-                                         &piecewiseViscosity, nullptr, nullptr, nullptr};
+                                         &piecewiseViscosity, nullptr, nullptr, &piecewiseWarnings};
 
 }  // namespace wetgran::rheology

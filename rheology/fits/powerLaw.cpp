@@ -56,6 +56,19 @@ FitResult fitPowerLaw(const std::vector<double>& x, const std::vector<double>& e
   return r;
 }
 
+void stressFallsWithRateWarning(const FitResult& f, const std::string& alphaName, const std::string& where,
+                                std::vector<std::string>& w) {
+  const FitParameter& a = f.parameter(alphaName);
+  if (!(a.value > 1.0)) return;
+  w.push_back(f.law + noteSuffix(f) + ": " + alphaName + " = " + compactNumber(a.value) + " +- " +
+              compactNumber(a.standardError) + " > 1" + (where.empty() ? "" : " for " + where) +
+              ": the shear stress tau = eta gammadot ~ gammadot^(1 - alpha) falls as the strain rate rises "
+              "(paper Eq. 2). Such a flow rule is ill-posed as a continuum model: a layer that shears faster "
+              "carries less stress, so a shear band narrows to one cell and the OpenFOAM solution depends on "
+              "the mesh (or does not converge). Use it to describe the measured flow curve, not to predict a flow; "
+              "a law whose stress rises with the rate (muI) is well-posed");
+}
+
 // ---- flow-rule rows (rheology/fits/flowRules.hpp) ---------------------------------
 
 namespace {
@@ -72,6 +85,7 @@ void powerLawRangeWarnings(const FitResult& f, std::vector<std::string>& w) {
   if (f.value("alpha") < 0.0) {
     w.push_back(f.law + noteSuffix(f) + ": alpha < 0 (shear thickening), outside the paper's laws");
   }
+  stressFallsWithRateWarning(f, "alpha", "", w);
 }
 }  // namespace
 

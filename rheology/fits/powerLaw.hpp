@@ -32,6 +32,15 @@ struct PowerLawFitOptions {
 FitResult fitPowerLaw(const std::vector<double>& x, const std::vector<double>& eta,
                       const PowerLawFitOptions& options = {});
 
+// Paper Eq. 2 with Eq. 1: tau = eta gammadot = K gammadot^(1 - alpha), so for
+// alpha > 1 (Table 1 has 1.07-1.11) the shear stress falls as the strain rate rises.
+// As a continuum model such a flow rule is ill-posed: a layer that shears faster
+// carries less stress, so a shear band narrows without bound (to one cell of the mesh)
+// and the flow depends on the mesh. Adds one warning naming `alphaName` of `fit`, its
+// value and standard error, and `where` (the range it holds in, "" for all), if > 1.
+void stressFallsWithRateWarning(const FitResult& fit, const std::string& alphaName, const std::string& where,
+                                std::vector<std::string>& warnings);
+
 // Its row of the flow-rule table.
 extern const FlowRule powerLawFlowRule;   // eta over gammadot
 extern const FlowRule powerLawIFlowRule;  // eta over I

@@ -101,11 +101,17 @@ std::string flowRuleDictionary(const std::optional<MuICoeffs>& muI,
   return s.str();
 }
 
-std::string muTableDictionary(const MuTable& t, const std::string& provenance) {
+std::string muTableDictionary(const MuTable& t, const std::optional<double>& strainRateFactor,
+                              const std::string& provenance) {
   std::ostringstream s;
   s << header("muTable", provenance);
   s << "// mu = |tau|/p of the DEM cells, binned: rows over p, columns over I.\n"
        "// Bins with too few cells were filled along their row (see muTable.json).\n\n";
+  if (strainRateFactor) {
+    s << "// The strain rate of I = this x OpenFOAM's (DEM cells: Eq. 16 has the 1/2);\n"
+         "// granularTable takes it from here (docs/foam-solver.md).\n"
+      << "strainRateFactor " << number(*strainRateFactor) << ";\n\n";
+  }
   s << "I\n(\n";
   for (double v : t.I) s << "    " << number(v) << '\n';
   s << ");\n\np\n(\n";

@@ -47,6 +47,9 @@ std::string flowRuleDictionary(const std::optional<MuICoeffs>& muI,
                                const std::optional<GranularPowerLawCoeffs>& powerLaw,
                                const std::string& provenance);
 
-std::string muTableDictionary(const MuTable& table, const std::string& provenance);
+// `strainRateFactor`: the ratio of the strain rate in the table's I to OpenFOAM's (DEM
+// cells: 0.5), written as the table's key `strainRateFactor`, which granularTable reads.
+std::string muTableDictionary(const MuTable& table, const std::optional<double>& strainRateFactor,
+                              const std::string& provenance);
 
 }  // namespace wetgran::rheology

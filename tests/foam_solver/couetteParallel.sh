@@ -7,21 +7,10 @@
 # Exit 77 (ctest SKIP_RETURN_CODE) where OpenFOAM, mpirun or the wetgran library is missing.
 set -u
 src=$1; work=$2
-skip() { echo "SKIPPED: $*"; exit 77; }
-fail() { echo "FAILED: $*"; exit 1; }
-command -v simpleFoam > /dev/null && command -v decomposePar > /dev/null \
-    || skip "OpenFOAM (simpleFoam, decomposePar) not installed: apt-get install openfoam"
+. "$(dirname "$0")/couetteTest.sh"
+couetteTestSetUp simpleFoam decomposePar
 command -v mpirun > /dev/null || skip "mpirun not installed: apt-get install openmpi-bin"
-# OpenFOAM's environment and the library, as the cases find them (cases/foamEnvironment.sh);
-# the copies of the case below find that file through WETGRAN_SOURCE_DIR.
-export WETGRAN_SOURCE_DIR=${WETGRAN_SOURCE_DIR:-$(cd "$(dirname "$0")/../.." && pwd)}
-. "$WETGRAN_SOURCE_DIR/cases/foamEnvironment.sh"
-# only the library this build made (ctest passes WETGRAN_LIBDIR), never another checkout's
-[ -n "${WETGRAN_LIBDIR:-}" ] && wetgranFoamLibrary 2> /dev/null \
-    || skip "libwetgranViscosityModels.so not built (configure with -DWETGRAN_OPENFOAM=ON)"
-
-rm -rf "$work" && mkdir -p "$work" && cp -r "$src" "$work/case" || fail "cannot copy the case to $work"
-cd "$work/case" && ./Allclean
+couetteTestCopy
 
 settings="model=muI nr=12 nz=12 iterations=600 tolerance=1e-6"
 ./Allrun $settings np=1 > "$work/log.Allrun.serial" 2>&1 || { cat "$work/log.Allrun.serial"; fail "serial run failed"; }

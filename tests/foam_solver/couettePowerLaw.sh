@@ -9,20 +9,9 @@
 # Exit 77 (ctest SKIP_RETURN_CODE) where OpenFOAM or the wetgran library is missing.
 set -u
 src=$1; work=$2
-skip() { echo "SKIPPED: $*"; exit 77; }
-fail() { echo "FAILED: $*"; exit 1; }
-command -v simpleFoam > /dev/null && command -v blockMesh > /dev/null \
-    || skip "OpenFOAM (simpleFoam, blockMesh) not installed: apt-get install openfoam"
-# OpenFOAM's environment and the library, as the cases find them (cases/foamEnvironment.sh);
-# the copies of the case below find that file through WETGRAN_SOURCE_DIR.
-export WETGRAN_SOURCE_DIR=${WETGRAN_SOURCE_DIR:-$(cd "$(dirname "$0")/../.." && pwd)}
-. "$WETGRAN_SOURCE_DIR/cases/foamEnvironment.sh"
-# only the library this build made (ctest passes WETGRAN_LIBDIR), never another checkout's
-[ -n "${WETGRAN_LIBDIR:-}" ] && wetgranFoamLibrary 2> /dev/null \
-    || skip "libwetgranViscosityModels.so not built (configure with -DWETGRAN_OPENFOAM=ON)"
-
-rm -rf "$work" && mkdir -p "$work" && cp -r "$src" "$work/case" || fail "cannot copy the case to $work"
-cd "$work/case" && ./Allclean
+. "$(dirname "$0")/couetteTest.sh"
+couetteTestSetUp simpleFoam blockMesh
+couetteTestCopy
 
 writeRule() {  # name K alpha
     cat > "$1" <<RULE

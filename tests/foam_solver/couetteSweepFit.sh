@@ -9,21 +9,10 @@
 # Exit 77 (ctest SKIP_RETURN_CODE) where OpenFOAM, the wetgran library or wetgran-fit is missing.
 set -u
 src=$1; work=$2; fit=${3:-}
-skip() { echo "SKIPPED: $*"; exit 77; }
-fail() { echo "FAILED: $*"; exit 1; }
-command -v simpleFoam > /dev/null && command -v blockMesh > /dev/null \
-    || skip "OpenFOAM (simpleFoam, blockMesh) not installed: apt-get install openfoam"
-# OpenFOAM's environment and the library, as the cases find them (cases/foamEnvironment.sh);
-# the copies of the case below find that file through WETGRAN_SOURCE_DIR.
-export WETGRAN_SOURCE_DIR=${WETGRAN_SOURCE_DIR:-$(cd "$(dirname "$0")/../.." && pwd)}
-. "$WETGRAN_SOURCE_DIR/cases/foamEnvironment.sh"
-# only the library this build made (ctest passes WETGRAN_LIBDIR), never another checkout's
-[ -n "${WETGRAN_LIBDIR:-}" ] && wetgranFoamLibrary 2> /dev/null \
-    || skip "libwetgranViscosityModels.so not built (configure with -DWETGRAN_OPENFOAM=ON)"
+. "$(dirname "$0")/couetteTest.sh"
+couetteTestSetUp simpleFoam blockMesh
 [ -x "$fit" ] || skip "wetgran-fit not built"
-
-rm -rf "$work" && mkdir -p "$work" && cp -r "$src" "$work/case" || fail "cannot copy the case to $work"
-cd "$work/case" && ./Allclean
+couetteTestCopy
 K=300; alpha=0.6
 cat > thinning.rule <<RULE
 FoamFile { version 2.0; format ascii; class dictionary; object flowRule; }

@@ -231,6 +231,40 @@ TEST_F(ViscosityModels, GranularPowerLawInInertialNumber) {
   }, p);
 }
 
+// How often `what` occurs in `text`.
+std::size_t occurrences(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + what.size())) ++n;
+  return n;
+}
+
+TEST_F(ViscosityModels, GranularPowerLawWarnsOnceWhereTheStressFallsWithTheRate) {
+  // alpha > 1 (Table 1: 1.07-1.11): tau ~ gammaDot^(1 - alpha) falls with the rate (Eq. 2),
+  // ill-posed; said once per run, not per time step or re-read, and not for alpha <= 1.
+  gMesh->pressure(Foam::dimPressure, 4000, 0);
+  for (const char* alpha : {"1.1", "0.9", "1"}) {
+    const std::string text =
+        std::string("transportModel granularPowerLaw; granularPowerLawCoeffs { K K [1 -1 -1 0 0 0 0] 1807; alpha ") +
+        alpha + "; rho rho [1 -3 0 0 0 0 0] 1400; gammaDotMin gammaDotMin [0 0 -1 0 0 0 0] 1e-3;"
+        " nuMax nuMax [0 2 -1 0 0 0 0] 1e3; }";
+    ::testing::internal::CaptureStdout();
+    {
+      auto m = model(text);
+      for (int step = 0; step < 3; ++step) m->correct();
+      EXPECT_TRUE(m->read(FoamTestMesh::dict(text)));
+      m->correct();
+    }
+    const std::string log = ::testing::internal::GetCapturedStdout();
+    if (std::string(alpha) == "1.1") {
+      EXPECT_EQ(occurrences(log, "ill-posed"), 1u) << log;
+      EXPECT_EQ(occurrences(log, "alpha = 1.1 > 1"), 1u) << log;
+      EXPECT_NE(log.find("granularPowerLawCoeffs"), std::string::npos) << "the dictionary is not named: " << log;
+    } else {
+      EXPECT_EQ(occurrences(log, "ill-posed"), 0u) << "alpha = " << alpha << ": " << log;
+    }
+  }
+}
+
 TEST_F(ViscosityModels, UnknownLawAndBadCoefficientsNameTheKey) {
   gMesh->pressure(Foam::dimPressure, 1000, 0);
   struct Case { std::string text, key; };

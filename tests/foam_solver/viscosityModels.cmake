@@ -55,3 +55,12 @@ add_test(NAME couetteViscometer.sweepFit
                  ${CMAKE_CURRENT_BINARY_DIR}/couette/sweepFit "${_wetgran_fit}")
 set_tests_properties(couetteViscometer.sweepFit PROPERTIES
     SKIP_RETURN_CODE 77 TIMEOUT 300 ENVIRONMENT "${_couette_env}" LABELS "foam;case")
+
+# The flow-rule safety checks in the case (seconds: 4 x 4 cells, 5 iterations): a DEM
+# table's strainRateFactor is taken from the table, a conflicting one stops the run, and
+# an ill-posed power law (alpha > 1) is warned about once in log.simpleFoam.
+add_test(NAME couetteViscometer.flowRuleSafety
+         COMMAND ${CMAKE_CURRENT_LIST_DIR}/couetteFlowRuleSafety.sh ${_couette_case}
+                 ${CMAKE_CURRENT_BINARY_DIR}/couette/flowRuleSafety)
+set_tests_properties(couetteViscometer.flowRuleSafety PROPERTIES
+    SKIP_RETURN_CODE 77 TIMEOUT 120 ENVIRONMENT "${_couette_env}" LABELS "foam;case")

@@ -64,3 +64,28 @@ TEST(MuTable, BadOptionsAndInput) {
   bad.p[0] = -1.0;
   EXPECT_THROW(binMuTable(bad, {}), std::invalid_argument);
 }
+
+TEST(MuTable, WarnsWhereMuFallsWithI) {
+  // At fixed p, tau = mu p falls with the strain rate where mu falls with I: the local
+  // alpha = 1 - dln(mu)/dln(I) is > 1 (as a power law's, paper Eq. 2).
+  MuTable t;
+  t.I = {1e-3, 1e-2, 1e-1};
+  t.p = {1000, 2000};
+  t.mu.resize(2, 3);
+  t.mu << 0.40, 0.45, 0.50,   // rises: well-posed
+          0.40, 0.44, 0.22;   // halves over a decade of I: alpha = 1 + ln 2 / ln 10
+  const std::vector<std::string> w = muTableWarnings(t);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_NE(w[0].find("falls with I in 1 of 4 steps"), std::string::npos) << w[0];
+  EXPECT_NE(w[0].find("p = 2000 Pa"), std::string::npos) << w[0];
+  EXPECT_NE(w[0].find("local alpha = 1 - dln(mu)/dln(I) = 1.301"), std::string::npos) << w[0];
+  EXPECT_NE(w[0].find("ill-posed"), std::string::npos) << w[0];
+  t.mu(1, 2) = 0.5;
+  EXPECT_TRUE(muTableWarnings(t).empty());
+  // The law's own table (mu rises with I) gives none.
+  fixtures::MuILaw law;
+  law.c = 0.0;  // mu = mu(I) exactly; with c, the bins' mean c/p scatters
+  const MuTable lawTable = binMuTable(allCells(fixtures::muICells(law, 3000, 0.0, 62, 1e-3, 0.5, 50.0, 800.0)), grid(8, 2));
+  const std::vector<std::string> none = muTableWarnings(lawTable);
+  EXPECT_TRUE(none.empty()) << none.front();
+}

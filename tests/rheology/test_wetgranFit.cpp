@@ -88,6 +88,10 @@ TEST(WetgranFit, FrictionAndTable) {
                  dir.path() / "log");
   ASSERT_EQ(r.status, 0) << r.output;
   const auto table = fixtures::parseFoamDictionary(slurp(dir.path() / "tb" / "muTable"));
+  // The table carries the strain rate of its I (DEM cells: Eq. 16 has the 1/2), in the
+  // dictionary granularTable reads and in the JSON copy.
+  EXPECT_EQ(table->entries.at("strainRateFactor"), std::vector<std::string>{"0.5"});
+  EXPECT_EQ(nlohmann::json::parse(slurp(dir.path() / "tb" / "muTable.json"))["muTable"]["strainRateFactor"], 0.5);
   // Without /metadata the friction line is fitted but no flowRule can be written: said so.
   fixtures::writeCellTableHdf5(dir.path() / "nometa.h5", fixtures::muICells(law, 100, 0.01, 76), {"", "", false});
   r = wetgranFit("friction " + (dir.path() / "nometa.h5").string() + " -o " + (dir.path() / "fr2").string(), dir.path() / "log");
@@ -113,6 +117,27 @@ TEST(WetgranFit, PowerLawPerPressureLevelFromShippedExample) {
   EXPECT_NEAR(std::stod(g.entries.at("alpha")[0]), 1.10, 0.03 * 1.10);
   EXPECT_EQ(g.entries.count("strainRateFactor"), 0u);  // rheometer data: OpenFOAM's own strain rate
   EXPECT_EQ(g.entries.count("variable"), 0u);
+}
+
+TEST(WetgranFit, AlphaAboveOneIsWarnedInOutputReportAndDictionary) {
+  // Table 1, resin: alpha = 0.90 at 4 kPa (stress rises with the rate), 1.07 at 8 kPa
+  // (falls: ill-posed). The warning reaches stderr, report.md and the 8 kPa flowRule only.
+  TempFolder dir;
+  const std::string csv = sourceDir() + "/cases/rheometer/F35_resin_1pct.csv";
+  const CommandRun r = wetgranFit("powerlaw " + csv + " -o " + dir.path().string(), dir.path() / "log");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("warning: powerLaw (p_e = 8 kPa): alpha = 1.07"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("warning: powerLaw (p_e = 4 kPa): alpha"), std::string::npos) << r.output;
+  const std::string report = slurp(dir.path() / "report.md");
+  EXPECT_NE(report.find("## Warnings"), std::string::npos) << report;
+  EXPECT_NE(report.find("alpha = 1.07"), std::string::npos) << report;
+  EXPECT_NE(report.find("ill-posed"), std::string::npos) << report;
+  const std::string high = slurp(dir.path() / "flowRule_pe8000Pa");
+  EXPECT_NE(high.find("// WARNING: powerLaw (p_e = 8 kPa): alpha = 1.07"), std::string::npos) << high;
+  EXPECT_EQ(slurp(dir.path() / "flowRule_pe4000Pa").find("WARNING"), std::string::npos);
+  // the comment leaves the dictionary as it was
+  const auto root = fixtures::parseFoamDictionary(high);
+  EXPECT_NEAR(std::stod(root->dicts.at("granularPowerLawCoeffs")->entries.at("alpha")[0]), 1.07, 0.03 * 1.07);
 }
 
 TEST(WetgranFit, PiecewiseOnRheometerData) {

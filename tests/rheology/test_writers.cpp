@@ -131,7 +131,7 @@ TEST(MuTableDictionary, ListsHaveTheRightShape) {
   const CellTable t = fixtures::muICells({}, 3000, 0.01, 52, 1e-3, 0.5, 50.0, 800.0);
   const FlowPoints pts = allCells(t);
   const MuTable table = binMuTable(pts, grid(8, 4));
-  const auto root = fixtures::parseFoamDictionary(muTableDictionary(table, "x"));
+  const auto root = fixtures::parseFoamDictionary(muTableDictionary(table, std::nullopt, "x"));
   EXPECT_EQ(keysOf(*root), (std::set<std::string>{"FoamFile", "I", "p", "mu"}));
   const auto I = fixtures::foamList(root->entries.at("I"));
   const auto p = fixtures::foamList(root->entries.at("p"));
@@ -148,6 +148,16 @@ TEST(MuTableDictionary, ListsHaveTheRightShape) {
     else ++inRow;
   }
   EXPECT_EQ(rows, 4u);
+}
+
+TEST(MuTableDictionary, CarriesTheStrainRateFactorOfItsI) {
+  // A DEM table's I uses the paper's Eq. 16 strain rate (with the 1/2): the table says
+  // so itself, and granularTable takes it from there (docs/foam-solver.md).
+  const CellTable t = fixtures::muICells({}, 600, 0.01, 53, 1e-3, 0.5, 50.0, 800.0);
+  const MuTable table = binMuTable(allCells(t), grid(4, 2));
+  const auto root = fixtures::parseFoamDictionary(muTableDictionary(table, 0.5, "x"));
+  EXPECT_EQ(keysOf(*root), (std::set<std::string>{"FoamFile", "strainRateFactor", "I", "p", "mu"}));
+  expectPlain(*root, "strainRateFactor", 0.5);
 }
 
 TEST(FlowRuleJson, CarriesUncertaintiesAndRange) {

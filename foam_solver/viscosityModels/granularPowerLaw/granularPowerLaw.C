@@ -73,6 +73,22 @@ void Foam::viscosityModels::granularPowerLaw::readCoeffs()
     }
 
     regularisation_.read(dict, viscosityProperties_);
+
+    // Eq. 2 with Eq. 1: tau = eta gammaDot ~ gammaDot^(1 - alpha) falls as the rate
+    // rises where alpha > 1 (the paper's Table 1 has 1.07-1.11); in I the same at a
+    // given pressure.  Said once per run, not per time step.
+    if (alpha_.value() > 1 && !warnedAlpha_)
+    {
+        WarningInFunction
+            << "alpha = " << alpha_.value() << " > 1 in " << dict.name()
+            << ": the shear stress tau = eta gammaDot ~ gammaDot^(1 - alpha)"
+            << " falls as the strain rate rises (Schwarze et al. 2013, Eq. 2)."
+            << nl << "    Such a flow rule is ill-posed as a continuum model:"
+            << " a layer that shears faster carries less stress, so a shear"
+            << " band narrows to one cell and the solution depends on the mesh"
+            << " (or does not converge).  This warning is given once." << endl;
+        warnedAlpha_ = true;
+    }
 }
 
 
@@ -118,7 +134,8 @@ Foam::viscosityModels::granularPowerLaw::granularPowerLaw
     inI_(false),
     IRef_("IRef", dimless, scalar(1)),
     dP_("dP", dimLength, scalar(1)),
-    rhoP_("rhoP", dimDensity, scalar(1))
+    rhoP_("rhoP", dimDensity, scalar(1)),
+    warnedAlpha_(false)
 {
     readCoeffs();
     correct();

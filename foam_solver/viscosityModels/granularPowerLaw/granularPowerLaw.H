@@ -31,6 +31,10 @@ Description
     the paper's Table 1 numbers.  The I form is evaluated in 1/I, finite for
     p_G = 0.  alpha = 1 - n for a power-law fluid of index n.
 
+    alpha > 1 (Table 1 has 1.07-1.11) makes the shear stress eta gammaDot fall
+    as the rate rises, which is ill-posed as a continuum model (shear bands
+    narrow to one cell): the model says so once, when it reads alpha.
+
     \verbatim
     granularPowerLawCoeffs
     {
@@ -81,6 +85,9 @@ class granularPowerLaw
         dimensionedScalar IRef_;
         dimensionedScalar dP_;
         dimensionedScalar rhoP_;
+
+        //- Warned that alpha > 1 (once per run)
+        bool warnedAlpha_;
 
 
 protected:

@@ -145,9 +145,112 @@ void Foam::viscosityModels::granularTable::readTable()
         }
     }
 
+    readStrainRateFactor(table, file);
+    checkStressRisesWithRate(file);
+
     Info<< "granularTable: mu over " << I.size() << " I in [" << I.first()
         << ", " << I.last() << "] and " << p_.size() << " p in ["
-        << p_.first() << ", " << p_.last() << "] Pa from " << file << endl;
+        << p_.first() << ", " << p_.last() << "] Pa from " << file
+        << ", strainRateFactor " << strainRateFactor_ << endl;
+}
+
+
+void Foam::viscosityModels::granularTable::readStrainRateFactor
+(
+    const dictionary& table,
+    const fileName& file
+)
+{
+    // The table names the strain rate its I was computed with (wetgran-fit table:
+    // 0.5 for DEM cells, whose Eq. 16 rate has the 1/2).  It wins over the default;
+    // a different factor in the coefficients would put I off by their ratio: an error.
+    const bool inCoeffs = coeffs_.found("strainRateFactor");
+    scalar inTable = 0;
+
+    if (!table.readIfPresent("strainRateFactor", inTable))
+    {
+        strainRateFactor_ = regularisation_.strainRateFactor();
+        if (!inCoeffs && !warnedNoFactor_)
+        {
+            WarningInFunction
+                << "The mu(I, p) table " << file << " does not say which"
+                << " strain rate its I uses (key strainRateFactor), nor does "
+                << coeffs_.name() << ": OpenFOAM's is assumed"
+                << " (strainRateFactor 1)." << nl
+                << "    A table of DEM cells needs 0.5 (paper Eq. 16);"
+                << " wetgran-fit table writes it into the table."
+                << "  This warning is given once." << endl;
+            warnedNoFactor_ = true;
+        }
+        return;
+    }
+
+    if (!(inTable > 0) || !std::isfinite(inTable))
+    {
+        FatalIOErrorInFunction(table)
+            << "Bad entry strainRateFactor " << inTable
+            << " in the mu(I, p) table " << file << nl
+            << "    expected a number > 0 (the strain rate of the table's I"
+            << " over OpenFOAM's; 0.5 for DEM cells)" << exit(FatalIOError);
+    }
+    const scalar given = regularisation_.strainRateFactor();
+    if (inCoeffs && mag(given - inTable) > 1e-6*inTable)
+    {
+        FatalIOErrorInFunction(coeffs_)
+            << "strainRateFactor " << given << " in " << coeffs_.name()
+            << " contradicts strainRateFactor " << inTable
+            << " of the mu(I, p) table " << file << nl
+            << "    the table's I was computed with " << inTable
+            << " x OpenFOAM's strain rate: leave the key out of "
+            << coeffs_.name() << " (the table's is used) or give the same"
+            << exit(FatalIOError);
+    }
+    strainRateFactor_ = inTable;
+}
+
+
+void Foam::viscosityModels::granularTable::checkStressRisesWithRate
+(
+    const fileName& file
+)
+{
+    // At a given p, tau = mu p falls as the strain rate rises where mu falls with
+    // I: there the table's local power-law index alpha = 1 - dln(mu)/dln(I) is
+    // above 1, ill-posed as for granularPowerLaw (Eq. 2 with alpha > 1).
+    label falling = 0;
+    scalar worstAlpha = -GREAT;
+    label worstRow = 0, worstColumn = 0;
+    forAll(mu_, k)
+    {
+        for (label j = 0; j + 1 < lnI_.size(); ++j)
+        {
+            const scalar mu0 = mu_[k][j], mu1 = mu_[k][j+1];
+            if (!(mu1 < mu0)) continue;
+            ++falling;
+            const scalar alpha =
+                mu1 > 0 ? 1 - log(mu1/mu0)/(lnI_[j+1] - lnI_[j]) : GREAT;
+            if (alpha > worstAlpha)
+            {
+                worstAlpha = alpha;
+                worstRow = k;
+                worstColumn = j;
+            }
+        }
+    }
+    if (falling == 0 || warnedSlope_) return;
+
+    const label k = worstRow, j = worstColumn;
+    WarningInFunction
+        << "mu falls with I in " << falling << " of "
+        << mu_.size()*(lnI_.size() - 1) << " steps of the mu(I, p) table "
+        << file << " (steepest at p = " << p_[k] << " Pa, I from "
+        << exp(lnI_[j]) << " to " << exp(lnI_[j+1]) << ": local alpha = "
+        << worstAlpha << ")." << nl
+        << "    There the shear stress falls as the strain rate rises, as for a"
+        << " power law with alpha > 1 (Schwarze et al. 2013, Eq. 2): ill-posed"
+        << " as a continuum model, a shear band narrows to one cell."
+        << "  This warning is given once." << endl;
+    warnedSlope_ = true;
 }
 
 
@@ -206,7 +309,7 @@ Foam::viscosityModels::granularTable::calcNu() const
     // 1/I, then replaced by mu(I, p) in place
     volScalarField mu
     (
-        sqrt(pG/rhoP_)/(regularisation_.strainRateFactor()*gammaDot*dP_)
+        sqrt(pG/rhoP_)/(strainRateFactor_*gammaDot*dP_)
     );
 
     label nClamped = 0;
@@ -258,7 +361,10 @@ Foam::viscosityModels::granularTable::granularTable
     rhoP_("rhoP", dimDensity, Zero),
     c_("c", dimPressure, Zero),
     tableFile_("muTable"),
-    warnedClamp_(false)
+    strainRateFactor_(1),
+    warnedClamp_(false),
+    warnedNoFactor_(false),
+    warnedSlope_(false)
 {
     readCoeffs();
     correct();

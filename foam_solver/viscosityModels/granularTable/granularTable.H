@@ -20,10 +20,16 @@ Description
     clamped to the table's edge outside it; the first time a cell falls
     outside, a warning says how many and where (once per run).  c, default 0,
     adds a cohesion the table does not hold (the DEM's mu already includes
-    it).  gammaDot, p_G, f and rho as in granularRegularisation.
+    it).  gammaDot, p_G and rho as in granularRegularisation; f below.
 
     The table file: I ( ... ) increasing and > 0, p ( ... ) increasing [Pa],
-    mu ( ( ... ) ... ) one row per p, each over I.
+    mu ( ( ... ) ... ) one row per p, each over I, and strainRateFactor f, the
+    strain rate of the table's I over OpenFOAM's (0.5 for DEM cells: paper
+    Eq. 16 has the 1/2), which wetgran-fit table writes.  The table's f is
+    used; a strainRateFactor in the coefficients must equal it (it is an error
+    otherwise) and is used only for a table without one (default 1, with a
+    warning).  Where mu falls with I at a given p (the shear stress falls with
+    the rate: ill-posed, as a power law with alpha > 1) a warning says so once.
 
     \verbatim
     granularTableCoeffs
@@ -79,14 +85,27 @@ class granularTable
         scalarList p_;
         List<scalarList> mu_;
 
+        //- The strain rate of the table's I over OpenFOAM's
+        scalar strainRateFactor_;
+
         //- Warned about points outside the table
         mutable bool warnedClamp_;
+
+        //- Warned that no strainRateFactor was given; that mu falls with I
+        bool warnedNoFactor_;
+        bool warnedSlope_;
 
 
     // Private Member Functions
 
         //- Read and check the table file
         void readTable();
+
+        //- The table's strainRateFactor, checked against the coefficients'
+        void readStrainRateFactor(const dictionary& table, const fileName& file);
+
+        //- Warn (once) where mu falls with I
+        void checkStressRisesWithRate(const fileName& file);
 
         //- Index and weight of x in the increasing list xs (clamped)
         static void locate
