@@ -16,7 +16,8 @@ inline constexpr char formatAttribute[] = "format", formatVersionAttribute[] = "
 inline constexpr char format[] = "wetgran-fields";
 // 2: format attributes, units on every dataset, integer counts, simulated times with
 // the shear start recorded, /metadata name and runId, a temporal collection in the xdmf.
-inline constexpr int formatVersion = 2;
+// 3: per-cell time-series errors (cellErrorDatasets) and shear bands fitted with them.
+inline constexpr int formatVersion = 3;
 
 // Groups of fields.h5.
 inline constexpr char gridGroup[] = "/grid";
@@ -37,6 +38,12 @@ inline constexpr char volume[] = "volume", omega[] = "omega";
 inline constexpr char u[] = "u";  // n x 3
 inline constexpr char sigma[] = "sigma", sigmaKinetic[] = "sigmaKinetic",
                       sigmaCapillary[] = "sigmaCapillary";  // n x 9, row-major
+// Version 3: time-series standard errors of the time averages (block averaging) and
+// the effective numbers of independent samples; see cellErrorDatasets.
+inline constexpr char tauError[] = "tauError", pError[] = "pError", gammadotError[] = "gammadotError",
+                      muError[] = "muError", omegaError[] = "omegaError",
+                      tauEffectiveSamples[] = "tauEffectiveSamples",
+                      omegaEffectiveSamples[] = "omegaEffectiveSamples";
 }  // namespace cell
 
 // The flat table the fitting layer reads: these /cells datasets, and cells.csv's
@@ -90,6 +97,8 @@ inline constexpr char config[] = "config", configFile[] = "configFile", version[
 // simulated time at which the shear began (timeStart, timeEnd are simulated times; the
 // shear time of a sample is t - shearStartTime; version 1 stored shear times there).
 inline constexpr char name[] = "name", runId[] = "runId", shearStartTime[] = "shearStartTime";
+// Version 3: the base blocks of the time-series errors (int64) and the method (text).
+inline constexpr char errorBlocks[] = "errorBlocks", errorMethod[] = "errorMethod";
 }  // namespace metadata
 
 // Every dataset carries a text attribute `units` (version 2): an SI unit, "1" for a
@@ -118,6 +127,26 @@ inline constexpr std::array<DatasetUnit, 33> datasetUnits{{
     {shearBandGroup, band::BError, "1"}, {shearBandGroup, band::rmsResidual, "1"},
     {shearBandGroup, band::points, "1"}, {shearBandGroup, band::status, "-"},
     {xdmfGroup, xdmf::nodes, "m"},       {xdmfGroup, xdmf::quads, "-"},
+}};
+
+// The per-cell error datasets of version 3 (float64, NaN where no error could be
+// estimated), each with `units` and a text attribute `description`. A reader of an
+// older file finds none of them and fits unweighted.
+inline constexpr char descriptionAttribute[] = "description";
+struct DescribedDataset {
+  DatasetUnit dataset;
+  const char* description;
+};
+inline constexpr std::array<DescribedDataset, 7> cellErrorDatasets{{
+    {{cellsGroup, cell::tauError, "Pa"}, "standard error of the time average of tau (block averaging of the samples)"},
+    {{cellsGroup, cell::pError, "Pa"}, "standard error of the time average of p (block averaging of the samples)"},
+    {{cellsGroup, cell::gammadotError, "1/s"}, "standard error of gammadot (spread of the blocks' own gammadot)"},
+    {{cellsGroup, cell::muError, "1"}, "standard error of mu = tau/p (spread of the blocks' ratios of block means)"},
+    {{cellsGroup, cell::omegaError, "rad/s"}, "standard error of the time average of omega (block averaging of the samples)"},
+    {{cellsGroup, cell::tauEffectiveSamples, "1"},
+     "effective number of independent samples of tau: samples x (error at the base blocks / tauError)^2"},
+    {{cellsGroup, cell::omegaEffectiveSamples, "1"},
+     "effective number of independent samples of omega: samples x (error at the base blocks / omegaError)^2"},
 }};
 
 // The companions beside a fields file, named after it so that two fields files in one

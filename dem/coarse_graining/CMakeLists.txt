@@ -1,6 +1,7 @@
 # dem/coarse_graining: the micro-macro transition (paper 4.1) as its own library:
 # coordinate system (cylindricalGrid), kernels, field set (cellSums), derived fields,
-# strain rate (Eq. 16), shear bands (Eq. 21), time averaging, and the fields file.
+# strain rate (Eq. 16), shear bands (Eq. 21), time averaging with block errors, and the
+# fields file.
 add_library(wetgran_coarse_graining STATIC
   cylindricalGrid.cpp
   kernel.cpp
@@ -8,6 +9,8 @@ add_library(wetgran_coarse_graining STATIC
   strainRate.cpp
   shearBand.cpp
   fields.cpp
+  blockAverage.cpp
+  blockErrors.cpp
   timeAverage.cpp
   fieldsFile.cpp
   fieldsCompanions.cpp)

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 #include "dem/coarse_graining/strainRate.hpp"
 
@@ -44,8 +45,8 @@ double shearStressMagnitude(const Mat3& s) {
   return std::hypot(rphi, zphi);
 }
 
-Fields deriveFields(const CellSums& sums, std::size_t samples, const CylindricalGrid& grid,
-                    const RunConfig& config) {
+Fields deriveCellFields(const CellSums& sums, std::size_t samples, const CylindricalGrid& grid,
+                        const RunConfig& config) {
   if (samples == 0) throw std::invalid_argument("coarse graining: no samples to average");
   if (sums.size() != grid.size()) throw std::invalid_argument("coarse graining: sums do not match the grid");
   const CoarseGrainingParameters& avg = config.averaging;
@@ -96,7 +97,14 @@ Fields deriveFields(const CellSums& sums, std::size_t samples, const Cylindrical
     if (!finite) flag |= notFinite;
     f.flags[c] = flag;
   }
-  f.shearBands = fitShearBands(f, avg.minParticles, rInner, rOuter);
+  return f;
+}
+
+Fields deriveFields(const CellSums& sums, std::size_t samples, const CylindricalGrid& grid,
+                    const RunConfig& config, FieldErrors errors) {
+  Fields f = deriveCellFields(sums, samples, grid, config);
+  f.errors = std::move(errors);
+  f.shearBands = fitShearBands(f, config.averaging.minParticles, config.cell.innerRadius, config.cell.outerRadius);
   return f;
 }
 
@@ -104,16 +112,17 @@ std::vector<ShearBandFit> fitShearBands(const Fields& f, double minParticles, do
   std::vector<ShearBandFit> fits;
   const CylindricalGrid& g = f.grid;
   for (std::size_t iz = 0; iz < g.verticalCount(); ++iz) {
-    std::vector<double> r, y;
+    std::vector<double> r, y, e;
     for (std::size_t ir = 0; ir < g.radialCount(); ++ir) {
       const std::size_t c = g.index(ir, iz);
       // Without a rotating wall (Omega = 0) there is no profile to normalise.
       if (f.angularVelocity > 0.0 && f.count[c] >= minParticles && f.count[c] > 0.0 && std::isfinite(f.omega[c])) {
         r.push_back(f.r[c]);
         y.push_back(f.omega[c] / f.angularVelocity);
+        if (!f.errors.empty()) e.push_back(f.errors.omega[c] / f.angularVelocity);
       }
     }
-    fits.push_back(fitShearBand(r, y, g.centreZ(iz), rInner, rOuter));
+    fits.push_back(fitShearBand(r, y, g.centreZ(iz), rInner, rOuter, e));
   }
   return fits;
 }

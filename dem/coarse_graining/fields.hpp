@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "common/fieldsLayout.hpp"
+#include "dem/coarse_graining/blockErrors.hpp"
 #include "dem/coarse_graining/cellSums.hpp"
 #include "dem/coarse_graining/cylindricalBasis.hpp"
 #include "dem/coarse_graining/cylindricalGrid.hpp"
@@ -47,20 +48,25 @@ struct Fields {
   std::vector<double> I;              // Eq. 20
   std::vector<double> mu;             // |tau| / p
   std::vector<std::uint32_t> flags;   // CellFlag bits
+  FieldErrors errors;                 // time-series errors (block averaging); empty if not estimated
 
   std::vector<ShearBandFit> shearBands;  // one per row of cells, bottom to top
 
   explicit Fields(const CylindricalGrid& g);
 };
 
-// Eq. 13-20, flags and shear bands from sums over `samples` snapshots.
+// Eq. 13-20 and flags from sums over `samples` snapshots (no shear bands).
+Fields deriveCellFields(const CellSums& sums, std::size_t samples, const CylindricalGrid& grid,
+                        const RunConfig& config);
+// The same and the shear bands of Eq. 21 (weighted by `errors` where given).
 Fields deriveFields(const CellSums& sums, std::size_t samples, const CylindricalGrid& grid,
-                    const RunConfig& config);
+                    const RunConfig& config, FieldErrors errors = {});
 
 // |tau| from the symmetric part of sigma: sqrt(sigma_rphi^2 + sigma_zphi^2) (Eq. 17).
 double shearStressMagnitude(const Mat3& sigma);
 
-// Eq. 21 at every row of `fields` from the cells that hold enough particles.
+// Eq. 21 at every row of `fields` from the cells that hold enough particles; each cell's
+// omega weighted by its error (fields.errors.omega) where every cell of the row has one.
 std::vector<ShearBandFit> fitShearBands(const Fields& fields, double minParticles, double rInner,
                                         double rOuter);
 

@@ -67,6 +67,7 @@ void writeFieldsXdmf(const std::string& path, const std::string& h5, const Field
       << ":" << layout::xdmfGroup << "/" << layout::xdmf::nodes << "</DataItem>\n      </Geometry>\n";
   for (const char* name : {c::phi, c::gammadot, c::tau, c::p, c::eta, c::I, c::mu, c::count, c::omega, c::volume})
     attribute(out, h5, name, "Scalar", n, 1);
+  for (const layout::DescribedDataset& d : layout::cellErrorDatasets) attribute(out, h5, d.dataset.name, "Scalar", n, 1);
   attribute(out, h5, c::flags, "Scalar", n, 1, "UInt", 4);
   attribute(out, h5, c::u, "Vector", n, 3);
   attribute(out, h5, c::sigma, "Tensor", n, 9);

@@ -1,6 +1,8 @@
 #include "dem/coarse_graining/fieldsFile.hpp"
 
+#include <array>
 #include <filesystem>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -42,6 +44,35 @@ std::vector<double> bandColumn(const std::vector<ShearBandFit>& fits, Get get) {
   std::vector<double> out;
   for (const ShearBandFit& f : fits) out.push_back(get(f));
   return out;
+}
+
+// The time-series errors of the cells, in the order of layout::cellErrorDatasets.
+template <class Errors>
+auto errorColumns(Errors& e) {
+  const auto columns = std::array{&e.tau, &e.p, &e.gammadot, &e.mu, &e.omega, &e.tauEffectiveSamples,
+                                  &e.omegaEffectiveSamples};
+  static_assert(columns.size() == layout::cellErrorDatasets.size());
+  return columns;
+}
+
+constexpr char errorMethodText[] =
+    "block averaging (Flyvbjerg & Petersen 1989): the window's sampling instants in errorBlocks consecutive "
+    "base blocks, merged in pairs while at least 4 remain; per cell and field the finest level whose next "
+    "coarser standard error is not larger by more than its own statistical error; a block's fields from its "
+    "own sums (ratios of block means); cells are correlated in space, which these errors do not describe";
+
+// Version 3: always written, NaN where no error was estimated (too few blocks).
+void writeErrors(Hdf5File& file, const Fields& f) {
+  const std::size_t n = f.grid.size();
+  const std::vector<double> none(n, std::numeric_limits<double>::quiet_NaN());
+  const auto columns = errorColumns(f.errors);
+  for (std::size_t k = 0; k < columns.size(); ++k) {
+    const layout::DescribedDataset& d = layout::cellErrorDatasets[k];
+    const std::string name = in(d.dataset.group, d.dataset.name);
+    file.write(name, columns[k]->size() == n ? *columns[k] : none);
+    file.setFixedTextAttribute(name, layout::unitsAttribute, d.dataset.units);
+    file.setFixedTextAttribute(name, layout::descriptionAttribute, d.description);
+  }
 }
 
 // path: the temporary file being filled; shownPath: the file the user asked for.
@@ -89,6 +120,7 @@ void writeHdf5(const std::string& path, const std::string& shownPath, const Fiel
     file.writeRows(in(cells, c::sigma), column(f.stress), 9);
     file.writeRows(in(cells, c::sigmaKinetic), column(f.kineticStress), 9);
     file.writeRows(in(cells, c::sigmaCapillary), column(f.capillaryStress), 9);
+    writeErrors(file, f);
   }
   {
     namespace b = layout::band;
@@ -157,6 +189,8 @@ void writeHdf5(const std::string& path, const std::string& shownPath, const Fiel
     file.setAttribute(m, a::outerRadius, config.cell.outerRadius);
     file.setFixedTextAttribute(m, a::stressSign, "compressive positive: sigma = (sum m v'v' - sum f_ij (x) l_ij) / V");
     file.setFixedTextAttribute(m, a::tensorOrder, "row-major in the local basis (r, phi, z)");
+    file.setAttribute(m, a::errorBlocks, static_cast<std::int64_t>(f.errors.blocks));
+    file.setFixedTextAttribute(m, a::errorMethod, errorMethodText);
   }
   for (const layout::DatasetUnit& u : layout::datasetUnits) {
     file.setFixedTextAttribute(in(u.group, u.name), layout::unitsAttribute, u.units);
@@ -285,6 +319,13 @@ Fields readFields(const std::string& path) {
     fit.errorB = be[k];
     fit.rmsResidual = rms[k];
     f.shearBands.push_back(fit);
+  }
+  // Version 3: the time-series errors; older files have none (f.errors stays empty).
+  if (file.exists(cell(c::tauError))) {
+    const auto columns = errorColumns(f.errors);
+    for (std::size_t k = 0; k < columns.size(); ++k)
+      *columns[k] = doubles(file, cell(layout::cellErrorDatasets[k].dataset.name), n);
+    f.errors.blocks = static_cast<std::size_t>(file.integerAttribute(layout::metadataGroup, m::errorBlocks));
   }
   return f;
 }

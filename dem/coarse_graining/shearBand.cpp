@@ -64,7 +64,7 @@ struct WorkspaceDeleter {
 }  // namespace
 
 ShearBandFit fitShearBand(const std::vector<double>& r, const std::vector<double>& omegaRatio, double z,
-                          double rInner, double rOuter) {
+                          double rInner, double rOuter, const std::vector<double>& omegaRatioError) {
   if (r.size() != omegaRatio.size()) throw std::invalid_argument("shear-band fit: r and omega differ in length");
   ShearBandFit fit;
   fit.z = z;
@@ -91,7 +91,17 @@ ShearBandFit fitShearBand(const std::vector<double>& r, const std::vector<double
   fdf.p = parameterCount;
   fdf.params = &prof;
   gsl_vector_view x0 = gsl_vector_view_array(start, parameterCount);
-  gsl_multifit_nlinear_init(&x0.vector, &fdf, work.get());
+  fit.weighted = omegaRatioError.size() == r.size() &&
+                 std::all_of(omegaRatioError.begin(), omegaRatioError.end(),
+                             [](double e) { return std::isfinite(e) && e > 0.0; });
+  std::vector<double> weights;
+  for (double e : omegaRatioError) weights.push_back(1.0 / (e * e));
+  if (fit.weighted) {
+    gsl_vector_view w = gsl_vector_view_array(weights.data(), weights.size());
+    gsl_multifit_nlinear_winit(&x0.vector, &w.vector, &fdf, work.get());
+  } else {
+    gsl_multifit_nlinear_init(&x0.vector, &fdf, work.get());
+  }
 
   // GSL's own handler aborts the program; a failed fit must only mark its row.
   gsl_error_handler_t* previous = gsl_set_error_handler_off();
@@ -103,11 +113,12 @@ ShearBandFit fitShearBand(const std::vector<double>& r, const std::vector<double
   gsl_set_error_handler(previous);
 
   const gsl_vector* x = gsl_multifit_nlinear_position(work.get());
-  const gsl_vector* f = gsl_multifit_nlinear_residual(work.get());
+  const gsl_vector* f = gsl_multifit_nlinear_residual(work.get());  // sqrt(w) times the residual when weighted
   double chi2 = 0.0;
   gsl_blas_ddot(f, f, &chi2);
   const double dof = static_cast<double>(r.size() - parameterCount);
-  const double scale = std::sqrt(std::max(chi2 / dof, 0.0));
+  const double birge = std::sqrt(std::max(chi2 / dof, 0.0));
+  const double scale = fit.weighted ? std::max(birge, 1.0) : birge;
   double p[parameterCount], e[parameterCount];
   for (std::size_t k = 0; k < parameterCount; ++k) {
     p[k] = gsl_vector_get(x, k);
@@ -127,7 +138,16 @@ ShearBandFit fitShearBand(const std::vector<double>& r, const std::vector<double
   fit.errorB = e[1];
   fit.errorCentre = e[2];
   fit.errorWidth = e[3];
-  fit.rmsResidual = std::sqrt(chi2 / static_cast<double>(r.size()));
+  // Of omega/Omega itself: a weighted fit's chi^2 is of the weighted residuals.
+  double squares = chi2;
+  if (fit.weighted) {
+    squares = 0.0;
+    for (std::size_t k = 0; k < r.size(); ++k) {
+      const double d = p[0] + p[1] * std::erf((r[k] - p[2]) / p[3]) - omegaRatio[k];
+      squares += d * d;
+    }
+  }
+  fit.rmsResidual = std::sqrt(squares / static_cast<double>(r.size()));
   bool finite = true;
   for (double v : p) finite = finite && std::isfinite(v);
   if (status != GSL_SUCCESS || !finite)

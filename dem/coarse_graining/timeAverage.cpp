@@ -1,8 +1,13 @@
 #include "dem/coarse_graining/timeAverage.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
+
+#include "dem/coarse_graining/blockAverage.hpp"
+#include "dem/coarse_graining/blockErrors.hpp"
 
 namespace wetgran::dem::cg {
 
@@ -31,13 +36,31 @@ const RunConfig& validated(const RunConfig& c) {
 // Sampling instants may be missed by up to this fraction of the interval (the engine
 // reaches an instant only to within a time step).
 constexpr double samplingTolerance = 0.01;
+
+// The sampling instant k of shear time t: start + k interval, within the tolerance.
+double instantOf(double t, const CoarseGrainingParameters& a) {
+  return std::floor((t - a.start) / a.interval + samplingTolerance);
+}
+
+// The largest memory the block sums may take: a grid that would need more gets fewer
+// blocks (and no errors below minBlocks) rather than exhausting the machine.
+constexpr double maxBlockSumsBytes = 1024.0 * 1024.0 * 1024.0;
+
+// CellSums per cell: four scalars, a vector and three tensors.
+constexpr double bytesPerCell = sizeof(double) * (4 + 3 + 3 * 9);
+
+std::size_t blocksFor(std::size_t instants, std::size_t cells) {
+  const double affordable = std::floor(maxBlockSumsBytes / (bytesPerCell * static_cast<double>(std::max<std::size_t>(cells, 1))));
+  return std::max<std::size_t>(1, std::min(baseBlockCount(instants), static_cast<std::size_t>(std::max(affordable, 1.0))));
+}
 }  // namespace
 
 TimeAverage::TimeAverage(const RunConfig& config)
     : config_(validated(config)),
       grid_(CylindricalGrid::fromConfig(config)),
       kernel_(Kernel::fromConfig(config)),
-      sums_(grid_.size()),
+      instants_(static_cast<std::size_t>(std::max(0.0, instantOf(config.averaging.end, config.averaging))) + 1),
+      blocks_(blocksFor(instants_, grid_.size())),
       nextSample_(config.averaging.start) {}
 
 bool TimeAverage::wouldSample(double t) const {
@@ -48,7 +71,20 @@ bool TimeAverage::wouldSample(double t) const {
 
 void TimeAverage::add(const Snapshot& s) {
   if (!wouldSample(s.shearTime)) return;
-  depositSnapshot(s, grid_, kernel_, sums_);
+  const CoarseGrainingParameters& a = config_.averaging;
+  const double k = instantOf(s.shearTime, a);
+  const std::size_t block = blockOfInstant(static_cast<std::size_t>(std::max(k, 0.0)), instants_, blocks_);
+  // Deposited before any state changes: a malformed snapshot throws and leaves none.
+  if (blockIndex_.empty() || blockIndex_.back() != block) {
+    CellSums fresh(grid_.size());
+    depositSnapshot(s, grid_, kernel_, fresh);
+    blockSums_.push_back(std::move(fresh));
+    blockIndex_.push_back(block);
+    blockSamples_.push_back(0);
+  } else {
+    depositSnapshot(s, grid_, kernel_, blockSums_.back());
+  }
+  ++blockSamples_.back();
   // Simulated times, the clock of the snapshots and particles.pvd (docs/file-formats.md).
   if (samples_ == 0) {
     firstTime_ = s.time;
@@ -56,8 +92,6 @@ void TimeAverage::add(const Snapshot& s) {
   }
   lastTime_ = s.time;
   ++samples_;
-  const CoarseGrainingParameters& a = config_.averaging;
-  const double k = std::floor((s.shearTime - a.start) / a.interval + samplingTolerance);
   nextSample_ = a.start + (k + 1.0) * a.interval;
 }
 
@@ -68,7 +102,9 @@ Fields TimeAverage::evaluate() const {
         << config_.averaging.end << "] s of shear time (averaging.start_s, averaging.end_s)";
     throw std::runtime_error(msg.str());
   }
-  Fields f = deriveFields(sums_, samples_, grid_, config_);
+  CellSums total(grid_.size());
+  for (const CellSums& b : blockSums_) total.add(b);
+  Fields f = deriveFields(total, samples_, grid_, config_, blockErrors(blockSums_, blockSamples_, grid_, config_));
   f.timeStart = firstTime_;
   f.timeEnd = lastTime_;
   f.shearStartTime = shearStartTime_;

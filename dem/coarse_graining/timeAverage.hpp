@@ -6,7 +6,15 @@
 // [averaging.start, averaging.end] and is at or after the next sampling instant
 // start + k * interval (within 1 % of the interval): the caller may offer every
 // snapshot it has, denser or sparser than the interval.
+//
+// The sums are kept per block of consecutive sampling instants (blockAverage.hpp: the
+// window's instants in at most maxBlocks blocks, a sample's block fixed by its instant
+// k = round((t - start) / interval), not by the order of arrival), so evaluate() also
+// gives each cell's time-series errors (blockErrors.hpp). The total is the sum of the
+// blocks. A resumed run rebuilds the average from the snapshot files it sampled
+// (dem/app/runLoop.cpp), so the blocks, like the total, come back bit for bit.
 #include <cstddef>
+#include <vector>
 
 #include "dem/coarse_graining/cellSums.hpp"
 #include "dem/coarse_graining/cylindricalGrid.hpp"
@@ -28,8 +36,12 @@ class TimeAverage {
   void add(const Snapshot& snapshot);
   bool wouldSample(double shearTime) const;
   std::size_t sampleCount() const { return samples_; }
+  // Sampling instants in the window, and the base blocks they are grouped into.
+  std::size_t instantCount() const { return instants_; }
+  std::size_t blockCount() const { return blocks_; }
 
-  // Eq. 13-21 from the samples so far. Throws std::runtime_error if there are none.
+  // Eq. 13-21 and the time-series errors from the samples so far, the shear bands
+  // weighted by the errors of omega. Throws std::runtime_error if there are none.
   Fields evaluate() const;
 
   const CylindricalGrid& grid() const { return grid_; }
@@ -39,7 +51,10 @@ class TimeAverage {
   RunConfig config_;
   CylindricalGrid grid_;
   Kernel kernel_;
-  CellSums sums_;
+  std::size_t instants_, blocks_;
+  // The sums of each block that holds a sample, in time order, and their sample counts.
+  std::vector<CellSums> blockSums_;
+  std::vector<std::size_t> blockIndex_, blockSamples_;
   std::size_t samples_ = 0;
   double nextSample_;
   double firstTime_ = 0.0, lastTime_ = 0.0;  // simulated times of the first and last sample

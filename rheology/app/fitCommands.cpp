@@ -87,7 +87,9 @@ void runMuI(const CommonOptions& o, const MuIOptions& m) {
 void runFriction(const CommonOptions& o, const FrictionOptions& f) {
   const Inputs in = load(o);
   requireCells(in, "friction");
-  const FitResult fit = fitFrictionLaw(in.points.p, in.points.tau, FrictionFitOptions{f.fixedCohesion});
+  const FitResult fit = fitFrictionLaw(in.points.p, in.points.tau,
+                                       FrictionFitOptions{f.fixedCohesion, in.points.tauError, in.points.pError,
+                                                          in.points.effectiveSamples});
   nlohmann::json j = document(o, in);
   j["fits"].push_back(fitToJson(fit));
   Report r;

@@ -60,3 +60,36 @@ double coefficientOfDetermination(const std::string& what, const Eigen::VectorXd
 }
 
 }  // namespace wetgran::rheology
+
+namespace wetgran::rheology {
+
+std::string usableErrors(const std::vector<double>& yError, const std::vector<double>& xError, std::size_t points) {
+  if (yError.empty()) return "the inputs carry no time-series errors (fields format 1-2 or cells.csv)";
+  if (yError.size() != points || (!xError.empty() && xError.size() != points)) return "errors and points differ in number";
+  std::size_t missing = 0;
+  for (std::size_t i = 0; i < points; ++i) {
+    const bool y = std::isfinite(yError[i]) && yError[i] > 0.0;
+    const bool x = xError.empty() || (std::isfinite(xError[i]) && xError[i] >= 0.0);
+    missing += !(y && x);
+  }
+  if (missing == 0) return "";
+  return std::to_string(missing) + " of the " + std::to_string(points) +
+         " points have no time-series error (too few blocks in their cell, or an input without errors)";
+}
+
+FitWeighting describeEffectiveSamples(const std::vector<double>& effectiveSamples) {
+  FitWeighting w;
+  std::vector<double> n;
+  for (double v : effectiveSamples)
+    if (std::isfinite(v) && v > 0.0) n.push_back(v);
+  w.effectiveSampleCells = n.size();
+  if (n.empty()) return w;
+  std::sort(n.begin(), n.end());
+  const std::size_t m = n.size();
+  w.medianEffectiveSamples = m % 2 ? n[m / 2] : 0.5 * (n[m / 2 - 1] + n[m / 2]);
+  w.totalEffectiveSamples = 0.0;
+  for (double v : n) w.totalEffectiveSamples += v;
+  return w;
+}
+
+}  // namespace wetgran::rheology

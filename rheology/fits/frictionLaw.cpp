@@ -31,7 +31,29 @@ FitResult fitFrictionLaw(const std::vector<double>& p, const std::vector<double>
     if (!fixC) A(i, 1) = 1.0;
     y(i) = tau[i] - c0;
   }
-  const LinearSolution s = solveLinearLeastSquares(what, A, y);
+  LinearSolution s = solveLinearLeastSquares(what, A, y);
+  FitWeighting weighting = describeEffectiveSamples(options.effectiveSamples);
+  const std::string absent = usableErrors(options.tauError, options.pError, n);
+  if (absent.empty()) {
+    // Effective variance: the weights depend on mu_m; a few rounds settle it.
+    for (int round = 0; round < 20; ++round) {
+      const double muM = s.coefficients(0);
+      Eigen::VectorXd sigma(n);
+      for (std::size_t i = 0; i < n; ++i) {
+        const double ep = options.pError.empty() ? 0.0 : options.pError[i];
+        sigma(i) = std::sqrt(options.tauError[i] * options.tauError[i] + muM * muM * ep * ep);
+      }
+      s = solveWeightedLinearLeastSquares(what, A, y, sigma);
+      if (std::abs(s.coefficients(0) - muM) <= 1e-12 * std::abs(muM)) break;
+    }
+    weighting.weighted = true;
+    weighting.reducedChiSquare = s.reducedChiSquare;
+    weighting.note = "weighted by the cells' time-series errors, 1/(sigma_tau^2 + muM^2 sigma_p^2); chi^2/dof = " +
+                     compactNumber(s.reducedChiSquare) +
+                     (s.reducedChiSquare > 1.0 ? " (> 1: standard errors scaled up by its square root)" : "");
+  } else {
+    weighting.note = "unweighted: " + absent;
+  }
   if (fixC) {
     // With c fixed, p = const still determines mu_m; but constant data carry no law.
     const auto [lo, hi] = std::minmax_element(p.begin(), p.end());
@@ -54,6 +76,7 @@ FitResult fitFrictionLaw(const std::vector<double>& p, const std::vector<double>
   r.pointCount = n;
   r.residuals.assign(s.residuals.data(), s.residuals.data() + n);
   r.ranges = {rangeOf("p", "Pa", p), rangeOf("tau", "Pa", tau)};
+  r.weighting = weighting;
   return r;
 }
 

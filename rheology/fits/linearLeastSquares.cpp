@@ -1,6 +1,7 @@
 #include "rheology/fits/linearLeastSquares.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <stdexcept>
 
 namespace wetgran::rheology {
@@ -33,8 +34,22 @@ LinearSolution solveLinearLeastSquares(const std::string& what, const Eigen::Mat
   s.residuals = y - A * s.coefficients;
   s.residualVariance = s.residuals.squaredNorm() / static_cast<double>(n - k);
   const Eigen::MatrixXd normalInverse = (As.transpose() * As).inverse();
-  s.covariance = s.residualVariance * scale.cwiseInverse().asDiagonal() * normalInverse *
-                 scale.cwiseInverse().asDiagonal();
+  s.normalInverse = scale.cwiseInverse().asDiagonal() * normalInverse * scale.cwiseInverse().asDiagonal();
+  s.covariance = s.residualVariance * s.normalInverse;
+  return s;
+}
+
+LinearSolution solveWeightedLinearLeastSquares(const std::string& what, const Eigen::MatrixXd& A,
+                                               const Eigen::VectorXd& y, const Eigen::VectorXd& sigma) {
+  if (sigma.size() != y.size() || !sigma.allFinite() || !(sigma.array() > 0.0).all()) {
+    throw std::invalid_argument(what + ": a weighted fit needs a finite standard error > 0 for every point");
+  }
+  const Eigen::VectorXd w = sigma.cwiseInverse();
+  LinearSolution s = solveLinearLeastSquares(what, w.asDiagonal() * A, w.cwiseProduct(y));
+  s.reducedChiSquare = s.residualVariance;  // of the weighted residuals
+  s.covariance = std::max(s.reducedChiSquare, 1.0) * s.normalInverse;
+  s.residuals = y - A * s.coefficients;
+  s.residualVariance = s.residuals.squaredNorm() / static_cast<double>(A.rows() - A.cols());
   return s;
 }
 

@@ -5,6 +5,7 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 namespace wetgran::rheology {
 
@@ -18,6 +19,12 @@ FlowPoints FlowPoints::subset(const std::vector<std::size_t>& rows) const {
     out.eta.push_back(eta[i]);
     out.I.push_back(I[i]);
     out.series.push_back(series[i]);
+  }
+  const std::pair<const std::vector<double>*, std::vector<double>*> errors[] = {
+      {&tauError, &out.tauError}, {&pError, &out.pError}, {&effectiveSamples, &out.effectiveSamples}};
+  for (const auto& [from, to] : errors) {
+    if (from->size() != size()) continue;
+    for (std::size_t i : rows) to->push_back((*from)[i]);
   }
   return out;
 }
@@ -88,6 +95,9 @@ FlowPoints allCells(const CellTable& t) {
   all.p = t.p;
   all.eta = t.eta;
   all.I = t.I;
+  all.tauError = t.tauError;
+  all.pError = t.pError;
+  all.effectiveSamples = t.tauEffectiveSamples;
   all.series = t.run;
   for (const auto& run : t.runs) all.seriesNames.push_back(run.file.filename().string());
   return all;

@@ -38,6 +38,9 @@ struct CellSelection {
 // rheometer row); `seriesNames` labels the groups.
 struct FlowPoints {
   std::vector<double> gammadot, tau, p, eta, I;
+  // Time-series errors of |tau| and p [Pa] and N_eff of |tau| (CellTable); empty when
+  // the inputs carry none, NaN for a point without.
+  std::vector<double> tauError, pError, effectiveSamples;
   std::vector<std::size_t> series;
   std::vector<std::string> seriesNames;
   std::size_t size() const { return tau.size(); }

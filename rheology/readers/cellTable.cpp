@@ -2,7 +2,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
+#include <utility>
 
 namespace wetgran::rheology {
 
@@ -27,6 +29,19 @@ void CellTable::append(const CellTable& other) {
   cat(I, other.I);
   cat(mu, other.mu);
   cat(count, other.count);
+  // The error columns, where either table has them, padded with NaN for the other.
+  if (hasErrors() || other.hasErrors()) {
+    const std::size_t mine = size() - other.size(), theirs = other.size();  // size() already counts other's rows
+    const auto padded = [](std::vector<double> v, std::size_t n) {
+      v.resize(n, std::numeric_limits<double>::quiet_NaN());
+      return v;
+    };
+    for (auto column : {&CellTable::tauError, &CellTable::pError, &CellTable::tauEffectiveSamples}) {
+      std::vector<double> joined = padded(this->*column, mine);
+      cat(joined, padded(other.*column, theirs));
+      this->*column = std::move(joined);
+    }
+  }
   flags.insert(flags.end(), other.flags.begin(), other.flags.end());
   for (std::size_t k : other.run) run.push_back(k + runOffset);
   runs.insert(runs.end(), other.runs.begin(), other.runs.end());
@@ -86,6 +101,14 @@ std::string unphysicalCell(const CellTable& t, std::size_t i) {
                  {"p", t.p[i], "Pa", true},                 {"eta", t.eta[i], "Pa s", false},
                  {"I", t.I[i], "", false},                  {"mu", t.mu[i], "", false},
                  {"count", t.count[i], "", false}};
+  // An error is >= 0 or, where none could be estimated, NaN.
+  const std::pair<const char*, const std::vector<double>*> errors[] = {
+      {"tauError", &t.tauError}, {"pError", &t.pError}, {"tauEffectiveSamples", &t.tauEffectiveSamples}};
+  for (const auto& [name, column] : errors) {
+    if (i < column->size() && ((*column)[i] < 0.0 || std::isinf((*column)[i]))) {
+      return std::string(name) + " = " + shown((*column)[i]) + " is not a standard error (>= 0 or nan)";
+    }
+  }
   for (const auto& c : columns) {
     const std::string value = std::string(c.name) + " = " + shown(c.value) + (*c.unit ? " " : "") + c.unit;
     if (!std::isfinite(c.value)) return value + " is not finite in a cell not flagged 8 (not finite)";

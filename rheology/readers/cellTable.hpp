@@ -33,6 +33,10 @@ struct CellTable {
   std::vector<double> count;     // particles seen, time-averaged
   std::vector<std::uint32_t> flags;
   std::vector<std::size_t> run;  // index into `runs`
+  // Time-series errors (fields format version 3, docs/file-formats.md): standard errors
+  // of |tau| and p [Pa] and the effective number of independent samples of |tau|. Empty
+  // when no input has them; NaN in the rows of an input without them.
+  std::vector<double> tauError, pError, tauEffectiveSamples;
 
   struct Run {
     std::filesystem::path file;
@@ -43,6 +47,7 @@ struct CellTable {
   std::vector<Run> runs;
 
   std::size_t size() const { return tau.size(); }
+  bool hasErrors() const { return !tauError.empty(); }
   // Appends all rows of `other` (its runs get new indices).
   void append(const CellTable& other);
   // The grain diameter and density shared by all runs; throws naming the files

@@ -1,8 +1,10 @@
 // Reader of fields.h5 (docs/file-formats.md): the 1-D datasets /cells/<column> of
 // equal length, and the attributes of /metadata (a group or a dataset); format version
-// 2 and the version 1 files written before it (no root `format`, float counts). Names and flag
+// 3 (with the cells' time-series errors), 2 and the version 1 files written before it
+// (no root `format`, float counts); versions 1 and 2 have no errors. Names and flag
 // bits are the writer's own (common/fieldsLayout.hpp); the HDF5 layer is common/'s.
 #include <stdexcept>
+#include <utility>
 
 #include "common/fieldsLayout.hpp"
 #include "common/hdf5File.hpp"
@@ -78,6 +80,19 @@ CellTable readCellTableHdf5(const std::filesystem::path& file) {
     throw std::runtime_error(fileName + ": dataset '/cells/flags' has " +
                              std::to_string(t.flags.size()) + " entries, '/cells/r' has " +
                              std::to_string(n));
+  }
+  // Version 3: the time-series errors the fits weight by.
+  namespace c = layout::cell;
+  if (h5.exists(path(c::tauError))) {
+    const std::pair<std::vector<double>*, const char*> errors[] = {
+        {&t.tauError, c::tauError}, {&t.pError, c::pError}, {&t.tauEffectiveSamples, c::tauEffectiveSamples}};
+    for (const auto& [column, name] : errors) {
+      *column = h5.readDoubles(path(name));
+      if (column->size() != n) {
+        throw std::runtime_error(fileName + ": dataset '" + path(name) + "' has " + std::to_string(column->size()) +
+                                 " entries, '/cells/r' has " + std::to_string(n));
+      }
+    }
   }
   t.run.assign(n, 0);
 

@@ -1,5 +1,7 @@
 #include "rheology/writers/flowRuleJson.hpp"
 
+#include <cmath>
+
 namespace wetgran::rheology {
 
 nlohmann::json fitToJson(const FitResult& fit, bool withResiduals) {
@@ -27,6 +29,14 @@ nlohmann::json fitToJson(const FitResult& fit, bool withResiduals) {
   j["rSquared"] = fit.rSquared;
   j["residualStandardDeviation"] = fit.residualStandardDeviation;
   j["points"] = fit.pointCount;
+  if (!fit.weighting.note.empty()) {
+    const FitWeighting& w = fit.weighting;
+    j["weighting"] = {{"weighted", w.weighted}, {"note", w.note}, {"effectiveSampleCells", w.effectiveSampleCells}};
+    // JSON has no NaN: an absent value is left out.
+    if (std::isfinite(w.reducedChiSquare)) j["weighting"]["reducedChiSquare"] = w.reducedChiSquare;
+    if (std::isfinite(w.medianEffectiveSamples)) j["weighting"]["medianEffectiveSamples"] = w.medianEffectiveSamples;
+    if (std::isfinite(w.totalEffectiveSamples)) j["weighting"]["totalEffectiveSamples"] = w.totalEffectiveSamples;
+  }
   nlohmann::json ranges = nlohmann::json::object();
   for (const auto& r : fit.ranges) ranges[r.variable] = {{"min", r.min}, {"max", r.max}, {"unit", r.unit}};
   j["dataRange"] = ranges;

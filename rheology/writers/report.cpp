@@ -22,6 +22,14 @@ std::string fitMarkdown(const FitResult& f) {
     s << " " << compactNumber(r.min) << " <= " << r.variable << " <= " << compactNumber(r.max) << (r.unit.empty() ? "" : " " + r.unit) << ";";
   }
   s << "\n\n";
+  const FitWeighting& w = f.weighting;
+  if (!w.note.empty()) s << "Uncertainty: " << w.note << ".\n\n";
+  if (w.effectiveSampleCells > 0) {
+    s << "Effective independent samples in time of |tau| (block averaging): median " << compactNumber(w.medianEffectiveSamples)
+      << " per cell, " << compactNumber(w.totalEffectiveSamples) << " over the " << w.effectiveSampleCells
+      << " cells; neighbouring cells are also correlated in space (a smooth kernel shares particles between them, "
+         "and they see the same flow), so the independent information is less than this sum.\n\n";
+  }
   return s.str();
 }
 

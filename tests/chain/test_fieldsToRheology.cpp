@@ -13,6 +13,8 @@
 #include "common/fieldsLayout.hpp"
 #include "common/hdf5File.hpp"
 #include "dem/coarse_graining/fieldsFile.hpp"
+#include "rheology/fits/frictionLaw.hpp"
+#include "rheology/fits/pointSelection.hpp"
 #include "rheology/readers/cellTable.hpp"
 #include "tests/coarse_graining/shearedRingFields.hpp"
 
@@ -98,9 +100,15 @@ TEST_F(FieldsToRheology, CsvCellsAgreeToTheirPrintedDigits) {
 // A fields file as version 1 wrote it (before issue 17): no root format attributes,
 // the contract's /cells columns and /metadata with float64 counts. wetgran-fit must
 // still read it, and read it as it reads the current (version 2) file.
-void writeVersion1(const std::string& path, const cg::Fields& f) {
+// formatVersion 2: the same with the root format attributes, as version 2 wrote before
+// the time-series errors.
+void writeVersion1(const std::string& path, const cg::Fields& f, std::int64_t formatVersion = 0) {
   namespace layout = fieldsLayout;
   common::Hdf5File file(path, common::Hdf5File::Mode::create);
+  if (formatVersion > 0) {
+    file.setFixedTextAttribute("/", layout::formatAttribute, layout::format);
+    file.setAttribute("/", layout::formatVersionAttribute, formatVersion);
+  }
   file.createGroup(layout::cellsGroup);
   const std::vector<double>* columns[] = {&f.r, &f.z, &f.phi, &f.gammadot, &f.tau, &f.p, &f.eta, &f.I, &f.mu, &f.count};
   for (std::size_t k = 0; k < 10; ++k) file.write(layout::in(layout::cellsGroup, layout::tableColumns[k]), *columns[k]);
@@ -122,10 +130,58 @@ TEST_F(FieldsToRheology, Version1FilesAreStillRead) {
   EXPECT_EQ(t.runs[0].version, "0.9.0");
 }
 
-TEST_F(FieldsToRheology, Version2FilesNameTheirFormat) {
+TEST_F(FieldsToRheology, FilesNameTheirFormat) {
   common::Hdf5File file(h5_, common::Hdf5File::Mode::read);
   EXPECT_EQ(file.textAttribute("/", fieldsLayout::formatAttribute), "wetgran-fields");
-  EXPECT_EQ(file.integerAttribute("/", fieldsLayout::formatVersionAttribute), 2);
+  EXPECT_EQ(file.integerAttribute("/", fieldsLayout::formatVersionAttribute), 3);
+}
+
+// Version 2 (before the time-series errors): read, no errors, and the friction fit of its
+// cells falls back to unweighted and says so.
+TEST_F(FieldsToRheology, Version2FilesWithoutErrorsAreReadAndFitUnweighted) {
+  const std::string old = (dir_ / "fields_v2.h5").string();
+  writeVersion1(old, *fields_, 2);
+  const rheology::CellTable t = rheology::readCellTable(old);
+  expectSameCells(t, 0.0);
+  EXPECT_FALSE(t.hasErrors());
+  rheology::SelectionReport report;
+  const rheology::FlowPoints pts = rheology::selectCells(t, rheology::CellSelection{}, report);
+  ASSERT_GT(pts.size(), 3u);
+  const rheology::FitResult f = rheology::fitFrictionLaw(
+      pts.p, pts.tau, rheology::FrictionFitOptions{std::nullopt, pts.tauError, pts.pError, pts.effectiveSamples});
+  EXPECT_FALSE(f.weighting.weighted);
+  EXPECT_NE(f.weighting.note.find("no time-series errors"), std::string::npos) << f.weighting.note;
+}
+
+// Version 3: the errors coarse graining writes reach the fit unchanged and weight it.
+TEST_F(FieldsToRheology, ErrorsOfVersion3FilesWeightTheFrictionFit) {
+  cg::Fields f = *fields_;
+  const std::size_t n = f.grid.size();
+  f.errors.blocks = 21;
+  f.errors.tau.assign(n, 0.0);
+  f.errors.p.assign(n, 0.0);
+  f.errors.tauEffectiveSamples.assign(n, 0.0);
+  for (std::size_t c = 0; c < n; ++c) {
+    f.errors.tau[c] = 0.01 * std::abs(f.tau[c]) + 1e-3 * double(c + 1);
+    f.errors.p[c] = 0.02 * std::abs(f.p[c]);
+    f.errors.tauEffectiveSamples[c] = 5.0 + double(c % 7);
+  }
+  const std::string path = (dir_ / "withErrors.h5").string();
+  cg::writeFields(path, f, config_);
+  const rheology::CellTable t = rheology::readCellTable(path);
+  ASSERT_TRUE(t.hasErrors());
+  for (std::size_t c = 0; c < n; ++c) {
+    EXPECT_EQ(t.tauError[c], f.errors.tau[c]);
+    EXPECT_EQ(t.pError[c], f.errors.p[c]);
+    EXPECT_EQ(t.tauEffectiveSamples[c], f.errors.tauEffectiveSamples[c]);
+  }
+  rheology::SelectionReport report;
+  const rheology::FlowPoints pts = rheology::selectCells(t, rheology::CellSelection{}, report);
+  ASSERT_EQ(pts.tauError.size(), pts.size());
+  const rheology::FitResult fit = rheology::fitFrictionLaw(
+      pts.p, pts.tau, rheology::FrictionFitOptions{std::nullopt, pts.tauError, pts.pError, pts.effectiveSamples});
+  EXPECT_TRUE(fit.weighting.weighted) << fit.weighting.note;
+  EXPECT_EQ(fit.weighting.effectiveSampleCells, pts.size());
 }
 
 TEST_F(FieldsToRheology, AnotherFormatIsRefusedByName) {

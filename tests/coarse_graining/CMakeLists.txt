@@ -9,6 +9,7 @@ wetgran_add_test(test_coarse_graining
     test_kernelAgreement.cpp
     test_shearBand.cpp
     test_timeAverage.cpp
+    test_blockAverage.cpp
     test_fieldsFile.cpp
   LIBS wetgran_coarse_graining)
 target_link_libraries(test_coarse_graining PRIVATE hdf5::hdf5)  # test_fieldsFile reads as h5py would

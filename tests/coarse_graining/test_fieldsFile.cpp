@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/hdf5File.hpp"
 #include "dem/coarse_graining/fieldsFile.hpp"
 #include "tests/coarse_graining/shearedRingFields.hpp"
 
@@ -60,6 +61,41 @@ TEST_F(FieldsFile, RoundTripKeepsEveryField) {
     EXPECT_EQ(g.shearBands[k].status, f.shearBands[k].status);
   }
   EXPECT_EQ(readFieldsConfigText(path), config.sourceText);
+  // The time-series errors (version 3): NaN here (one sample, no blocks to compare).
+  EXPECT_EQ(g.errors.blocks, f.errors.blocks);
+  ASSERT_EQ(g.errors.tau.size(), f.grid.size());
+  for (std::size_t c = 0; c < f.grid.size(); ++c) {
+    EXPECT_TRUE(same(g.errors.omega[c], f.errors.omega[c]));
+    EXPECT_TRUE(same(g.errors.tauEffectiveSamples[c], f.errors.tauEffectiveSamples[c]));
+  }
+}
+
+TEST_F(FieldsFile, ErrorsRoundTripWithUnitsAndDescriptions) {
+  const RunConfig config = test::smallConfig();
+  Fields f = someFields(config);
+  const std::size_t n = f.grid.size();
+  f.errors.blocks = 21;
+  for (auto m : {&FieldErrors::tau, &FieldErrors::p, &FieldErrors::gammadot, &FieldErrors::mu, &FieldErrors::omega,
+                 &FieldErrors::tauEffectiveSamples, &FieldErrors::omegaEffectiveSamples}) {
+    (f.errors.*m).resize(n);
+    for (std::size_t c = 0; c < n; ++c) (f.errors.*m)[c] = 0.5 + double(c) + 100.0 * double(m == &FieldErrors::p);
+  }
+  const std::string path = (dir_ / "fields.h5").string();
+  writeFields(path, f, config);
+  const Fields g = readFields(path);
+  EXPECT_EQ(g.errors.blocks, 21u);
+  for (std::size_t c = 0; c < n; ++c) {
+    EXPECT_EQ(g.errors.p[c], f.errors.p[c]);
+    EXPECT_EQ(g.errors.mu[c], f.errors.mu[c]);
+    EXPECT_EQ(g.errors.omegaEffectiveSamples[c], f.errors.omegaEffectiveSamples[c]);
+  }
+  const common::Hdf5File file(path, common::Hdf5File::Mode::read);
+  for (const fieldsLayout::DescribedDataset& d : fieldsLayout::cellErrorDatasets) {
+    const std::string name = fieldsLayout::in(fieldsLayout::cellsGroup, d.dataset.name);
+    EXPECT_EQ(file.textAttribute(name, fieldsLayout::unitsAttribute), d.dataset.units) << name;
+    EXPECT_FALSE(file.textAttribute(name, fieldsLayout::descriptionAttribute).empty()) << name;
+  }
+  EXPECT_EQ(file.integerAttribute(fieldsLayout::metadataGroup, fieldsLayout::metadata::errorBlocks), 21);
 }
 
 TEST_F(FieldsFile, CompanionsFollowTheContract) {
@@ -203,7 +239,7 @@ TEST_F(SelfDescribingFields, FormatAttributesAndMetadataLikeTheOtherFiles) {
   const hid_t a = H5Aopen_by_name(f.id, "/", "formatVersion", H5P_DEFAULT, H5P_DEFAULT);
   H5Aread(a, H5T_NATIVE_INT64, &version);
   H5Aclose(a);
-  EXPECT_EQ(version, 2);
+  EXPECT_EQ(version, 3);
   EXPECT_EQ(textAttribute(f.id, "/metadata", "name"), "described");
   EXPECT_EQ(textAttribute(f.id, "/metadata", "runId"), "0123456789abcdef0123456789abcdef");
   EXPECT_EQ(attributeClass(f.id, "/metadata", "version"), H5T_STRING);

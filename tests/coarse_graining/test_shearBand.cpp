@@ -38,6 +38,48 @@ TEST(ShearBand, RecoversCentreAndWidthOfNoisyProfileWithin2Percent) {
   EXPECT_GE(within, trials - 1);
 }
 
+// Cells with errors of 0.2 % and 2 % of Omega in turn: the weighted fit (w = 1/sigma^2)
+// scatters less than the unweighted one, and its standard errors are the scatter.
+TEST(ShearBand, WeightedByTheCellsErrorsScattersLessWithHonestErrors) {
+  const double ri = 0.0147, ro = 0.110, rc = 0.072, w = 0.011;
+  std::vector<double> weighted, unweighted, reported;
+  for (unsigned seed = 1; seed <= 200; ++seed) {
+    std::mt19937_64 rng(seed);
+    std::normal_distribution<double> normal;
+    std::vector<double> r, y, e;
+    for (int k = 0; k < 24; ++k) {
+      r.push_back(ri + (k + 0.5) * (ro - ri) / 24.0);
+      e.push_back(k % 2 ? 0.002 : 0.02);
+      y.push_back(0.5 + 0.5 * std::erf((r.back() - rc) / w) + e.back() * normal(rng));
+    }
+    const ShearBandFit a = fitShearBand(r, y, 0.01, ri, ro, e), b = fitShearBand(r, y, 0.01, ri, ro);
+    ASSERT_EQ(a.status, ShearBandStatus::converged) << seed;
+    EXPECT_TRUE(a.weighted);
+    EXPECT_FALSE(b.weighted);
+    weighted.push_back(a.centre);
+    unweighted.push_back(b.centre);
+    reported.push_back(a.errorCentre);
+  }
+  const auto spread = [](const std::vector<double>& v) {
+    double m = 0.0, s = 0.0;
+    for (double x : v) m += x / double(v.size());
+    for (double x : v) s += (x - m) * (x - m) / double(v.size() - 1);
+    return std::sqrt(s);
+  };
+  double meanReported = 0.0;
+  for (double x : reported) meanReported += x / double(reported.size());
+  EXPECT_LT(spread(weighted), 0.7 * spread(unweighted));
+  EXPECT_NEAR(meanReported / spread(weighted), 1.0, 0.2);
+  // A point without an error: the row is fitted unweighted.
+  std::vector<double> r, y, e;
+  for (int k = 0; k < 24; ++k) {
+    r.push_back(ri + (k + 0.5) * (ro - ri) / 24.0);
+    y.push_back(0.5 + 0.5 * std::erf((r.back() - rc) / w));
+    e.push_back(k == 3 ? NAN : 0.01);
+  }
+  EXPECT_FALSE(fitShearBand(r, y, 0.01, ri, ro, e).weighted);
+}
+
 TEST(ShearBand, ReportsPositiveWidthAndFlagsBadRows) {
   std::vector<double> r, y;
   for (int k = 0; k < 20; ++k) {

@@ -4,7 +4,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <random>
 
+#include "dem/coarse_graining/blockAverage.hpp"
 #include "dem/coarse_graining/timeAverage.hpp"
 #include "dem/io/snapshotFile.hpp"
 #include "tests/coarse_graining/constructedParticles.hpp"
@@ -78,7 +80,58 @@ TEST(TimeAverage, OfflineFromSnapshotFilesEqualsOnline) {
     EXPECT_DOUBLE_EQ(a.tau[c], b.tau[c]);
     EXPECT_EQ(a.gammadot[c] == b.gammadot[c] || (std::isnan(a.gammadot[c]) && std::isnan(b.gammadot[c])), true);
   }
+  // The time-series errors too, bit for bit: they come from the same block sums.
+  const auto same = [](double x, double y) { return x == y || (std::isnan(x) && std::isnan(y)); };
+  ASSERT_EQ(a.errors.tau.size(), a.grid.size());
+  EXPECT_EQ(a.errors.blocks, 11u);
+  std::size_t finite = 0;
+  for (std::size_t c = 0; c < a.grid.size(); ++c) {
+    for (auto m : {&FieldErrors::tau, &FieldErrors::p, &FieldErrors::gammadot, &FieldErrors::mu,
+                   &FieldErrors::omega, &FieldErrors::tauEffectiveSamples, &FieldErrors::omegaEffectiveSamples})
+      EXPECT_TRUE(same((a.errors.*m)[c], (b.errors.*m)[c])) << c;
+    finite += std::isfinite(a.errors.omega[c]);
+  }
+  EXPECT_GT(finite, 0u);
   std::filesystem::remove_all(dir);
+}
+
+// 32 samples (one per base block) whose contact forces are scaled by white noise: each
+// cell's error of p is the block average of its 32 one-sample pressures, to round-off
+// (p is linear in the sums; the kinetic part is the same in every sample).
+TEST(TimeAverage, CellErrorsAreTheBlockAverageOfTheSamples) {
+  RunConfig config = test::smallConfig();
+  config.averaging.end = 3.1;  // 32 instants, 0.1 s apart
+  TimeAverage avg(config);
+  EXPECT_EQ(avg.instantCount(), 32u);
+  EXPECT_EQ(avg.blockCount(), 32u);
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> noise(0.0, 0.3);
+  std::vector<Fields> single;
+  for (int k = 0; k < 32; ++k) {
+    Snapshot s = sampleAt(0.0);
+    const double scale = 1.0 + noise(rng);
+    for (ContactRecord& c : s.contacts) c.force *= scale;
+    s.shearTime = 0.1 * k;
+    s.time = 1.0 + s.shearTime;
+    avg.add(s);
+    TimeAverage one(config);
+    s.shearTime = 0.0;
+    one.add(s);
+    single.push_back(one.evaluate());
+  }
+  const Fields f = avg.evaluate();
+  std::size_t checked = 0;
+  for (std::size_t c = 0; c < f.grid.size(); ++c) {
+    std::vector<double> p;
+    for (const Fields& g : single) p.push_back(g.p[c]);
+    const BlockEstimate e = blockAverage(p);
+    if (!std::isfinite(e.standardError) || e.standardError == 0.0) continue;
+    EXPECT_NEAR(f.errors.p[c], e.standardError, 1e-9 * e.standardError) << c;
+    EXPECT_GT(f.errors.tau[c], 0.0) << c;
+    EXPECT_GT(f.errors.tauEffectiveSamples[c], 0.0) << c;
+    ++checked;
+  }
+  EXPECT_GT(checked, 10u);
 }
 
 TEST(TimeAverage, MissingOrTruncatedSnapshotNamesTheFile) {

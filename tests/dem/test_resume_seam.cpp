@@ -93,7 +93,10 @@ void expectSameFields(const fs::path& a, const fs::path& b) {
       {"/cells/count", 1}, {"/cells/u", 3},       {"/cells/omega", 1}, {"/cells/gammadot", 1},
       {"/cells/phi", 1},   {"/cells/p", 1},       {"/cells/tau", 1},   {"/cells/mu", 1},
       {"/cells/I", 1},     {"/cells/sigma", 9},   {"/cells/sigmaKinetic", 9},
-      {"/shearBand/Rc", 1}, {"/shearBand/W", 1}};
+      {"/shearBand/Rc", 1}, {"/shearBand/W", 1},
+      // The time-series errors: block sums rebuilt from the snapshots on resume.
+      {"/cells/tauError", 1}, {"/cells/pError", 1}, {"/cells/omegaError", 1}, {"/cells/muError", 1},
+      {"/cells/tauEffectiveSamples", 1}, {"/shearBand/RcError", 1}};
   for (const auto& [name, columns] : datasets) {
     const auto u = columns == 1 ? x.readDoubles(name) : x.readDoubles(name, columns);
     const auto v = columns == 1 ? y.readDoubles(name) : y.readDoubles(name, columns);
