@@ -178,6 +178,11 @@ std::vector<KeySpec> makeKeys() {
         if (std::none_of(keys.begin(), keys.end(), [&](const KeySpec& k) { return k.path == path; }))
           keys.push_back(lawKey(row, key));
       }
+  keys.push_back(booleanKey(
+      "material.capillary.bridge_during_overlap",
+      "true: the bridge acts during a contact with its value at s = 0 and past it until rupture "
+      "(paper 3.3); false: only while the surfaces are apart, as in the authors' LIGGGHTS",
+      [](RunConfig& c) -> bool& { return c.material.capillary.duringOverlap; }));
 
   // --- [cell] (paper Fig. 6) ----------------------------------------------------------
   auto cell = [&](const char* key, const char* unit, double toSI, double min, bool minOpen,

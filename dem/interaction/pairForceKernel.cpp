@@ -31,6 +31,7 @@ PairLaw makePairLaw(const ContactParameters& c, const CapillaryParameters& cap, 
     law.surfaceTension = cap.surfaceTension;
     law.cosTheta = std::cos(cap.contactAngle);
     law.bridgeVolume = cap.bridgeVolume;
+    law.bridgeDuringOverlap = cap.duringOverlap;
     const RuptureDistanceCoefficients rupture = ruptureDistanceCoefficients(cap);  // Eq. 12
     law.sCritA = rupture.a;
     law.sCritB = rupture.b;
@@ -39,7 +40,8 @@ PairLaw makePairLaw(const ContactParameters& c, const CapillaryParameters& cap, 
 }
 
 double capillaryForce(const PairLaw& law, double gap, double radius) {
-  return law.bridgeForce ? law.bridgeForce(law, gap, radius) : 0.0;
+  return law.bridgeForce ? bridgeForceActs(-gap, law.bridgeDuringOverlap) * law.bridgeForce(law, gap, radius)
+                         : 0.0;
 }
 
 namespace {
@@ -114,6 +116,7 @@ template <BridgePass Pass>
   const double sigma = law.surfaceTension, cosT = law.cosTheta, vb = law.bridgeVolume;
   const double invVb = vb > 0.0 ? 1.0 / vb : 0.0;
   const double sA = law.sCritA, sB = law.sCritB;
+  const bool duringOverlap = law.bridgeDuringOverlap;
 
 #pragma omp simd
   for (std::size_t q = 0; q < m; ++q) {
@@ -147,13 +150,15 @@ template <BridgePass Pass>
     b.cx[q] = on * cx;
     b.cy[q] = on * cy;
     b.cz[q] = on * cz;
-    // Eq. 11-12: bridge formed at contact, kept while s <= s_crit.
+    // Eq. 11-12: bridge formed at contact, kept while s <= s_crit; its force in an
+    // overlap only if it acts during one (a select: the factor is 1 by default).
     double fc = 0.0;
     if constexpr (Pass == BridgePass::willettSimpleVectorised) {
       const double rb = bridgeRadius(ri, rj);
       const double intact = bridgeIntact(delta, b.br[q] != 0.0, sA, sB, rb) ? 1.0 : 0.0;
       b.br[q] = intact;
-      fc = intact * willettSimpleForce(-delta, rb, sigma, cosT, rb * invVb);
+      const double acts = intact * bridgeForceActs(delta, duringOverlap);
+      fc = acts * willettSimpleForce(-delta, rb, sigma, cosT, rb * invVb);
     }
     const double fnet = fn - fc;  // capillary attraction acts along -n on i
     out.fx[q] = fnet * nx + ftx;

@@ -38,6 +38,7 @@ struct PairLaw {
   WillettFullCoefficients full;   // only for willettFull, monodisperse coefficients
   bool fullPerPair = false;       // polydisperse: recompute f1..f4 per pair
   double contactAngleRad = 0;
+  bool bridgeDuringOverlap = true;  // bridgeForceActs (ruptureDistance.hpp)
   // The capillary row's force (contactLaws.cpp): the kernel's scalar pass and the
   // contact records call it; null when dry.
   double (*bridgeForce)(const PairLaw&, double gap, double radius) = nullptr;
@@ -77,7 +78,8 @@ void computePairBlock(const PairLaw& law, const PairKernelInput& in, std::size_t
 // benchmark's header.
 std::string pairKernelInstructionSet();
 
-// Capillary force magnitude for gap s (s > 0 separated, <= 0 in contact) and radius R.
+// Capillary force magnitude of an intact bridge for gap s (s > 0 separated, <= 0 in
+// contact) and radius R; zero in an overlap (s < 0) unless the bridge acts during it.
 double capillaryForce(const PairLaw& law, double gap, double radius);
 
 }  // namespace wetgran::dem

@@ -7,7 +7,8 @@
 //   S+ = (s/2) sqrt(R/V)  (half-separation scaled),  f1..f4 polynomials in ln(V/R^3)
 //   with theta-dependent coefficients (see willettFull.cpp).
 // For s -> 0 the exponential vanishes (f4 < 0 in the fit's range) and F* -> exp(f1);
-// during a contact the bridge acts with that value.
+// during a contact the bridge acts with that value (if it acts in an overlap at all:
+// bridgeForceActs, ruptureDistance.hpp).
 namespace wetgran::dem {
 
 // Precomputed f1..f4 for one (V/R^3, theta): the force then costs one exp and one log.

@@ -3,8 +3,9 @@
 // paper (Eq. 11):
 //   f_c = 2 pi gamma R cos(theta) / (1 + 1.05 s^ + 2.5 s^^2),  s^ = s sqrt(R/V_b),
 // s the surface gap (s = -delta), attractive along the normal. During a contact
-// (s <= 0) the bridge acts with its value at s = 0. Parameters and reach: the liquid
-// bridge's (ruptureDistance.hpp). Vectorised in the pair kernel.
+// (s <= 0) the bridge acts with its value at s = 0, the paper's text; whether it acts
+// in an overlap at all is the key bridge_during_overlap (bridgeForceActs). Parameters
+// and reach: the liquid bridge's (ruptureDistance.hpp). Vectorised in the pair kernel.
 #include <algorithm>
 #include <cmath>
 

@@ -20,6 +20,7 @@ target_compile_definitions(test_checkpoint_resume PRIVATE WETGRAN_DEM_EXE="$<TAR
 # physics of the engine (owner: engine helper)
 wetgran_add_test(test_collision SOURCES test_collision.cpp LIBS wetgran_dem)
 wetgran_add_test(test_capillary SOURCES test_capillary.cpp LIBS wetgran_dem)
+wetgran_add_test(test_bridge_during_overlap SOURCES test_bridgeDuringOverlap.cpp LIBS wetgran_dem)
 wetgran_add_test(test_tangential SOURCES test_tangential.cpp LIBS wetgran_dem)
 wetgran_add_test(test_periodic SOURCES test_periodic.cpp LIBS wetgran_dem)
 wetgran_add_test(test_pair_kernel SOURCES test_pairKernel.cpp LIBS wetgran_dem)

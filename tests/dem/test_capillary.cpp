@@ -10,8 +10,12 @@
 #include "dem/interaction/willettSimple.hpp"
 #include "dem/experiments/capillaryBridge/capillaryBridgeValidation.hpp"
 #include "dem/engine/demEngine.hpp"
+#include "tests/dem/test_two_spheres.hpp"
 
 using namespace wetgran::dem;
+using wetgran::dem::testing::mover;
+using wetgran::dem::testing::twoSphereSettings;
+using wetgran::dem::testing::twoSpheres;
 
 TEST(Capillary, RuptureDistanceClosedForm) {
   // Eq. 12 by hand for V = 13.6 nl, R = 2.4 mm, theta = 0 and 20 deg.
@@ -62,30 +66,10 @@ TEST(Capillary, PaperValidationMatchesEq11AndRupturesAtEq12) {
 
 TEST(Capillary, BridgeReformsOnlyAtNewContact) {
   const double r = 1e-3, volume = 42e-12;
-  DemEngineSettings s;
-  s.gravity.setZero();
-  s.threads = 1;
-  s.timeStep = 1e-5;
-  s.capillary.law = CapillaryLaw::willettSimple;
-  s.capillary.bridgeVolume = volume;
-  Particles p;
-  const double heavy = 1e30;
-  for (int k = 0; k < 2; ++k) {
-    p.id.push_back(std::uint64_t(10 + k));
-    p.mobility.push_back(k == 0 ? Mobility::staticWall : Mobility::free);
-    p.radius.push_back(r);
-    p.mass.push_back(heavy);
-    p.inertia.push_back(heavy * r * r);
-    p.position.push_back(Vec3(k == 0 ? 0.0 : 2.0 * r + 1e-9, 0.0, 0.0));  // just apart
-    p.velocity.push_back(Vec3(k == 0 ? 0.0 : -1e-3, 0.0, 0.0));              // approaching
-    p.angularVelocity.push_back(Vec3::Zero());
-  }
-  DemEngine sys(s, std::move(p));
-  auto moverIndex = [&]() { return sys.particles().id[0] == 11 ? 0 : 1; };
-  auto gap = [&]() {
-    const auto& q = sys.particles();
-    return (q.position[1] - q.position[0]).norm() - 2.0 * r;
-  };
+  const DemEngineSettings s = twoSphereSettings(CapillaryLaw::willettSimple, volume);
+  DemEngine sys(s, twoSpheres(r, 2.0 * r + 1e-9, -1e-3));  // just apart, approaching
+  auto moverIndex = [&]() { return mover(sys); };
+  auto gap = [&]() { return wetgran::dem::testing::gap(sys, r); };
   EXPECT_EQ(sys.bridgeCount(), 0u) << "no bridge before the first contact";
   EXPECT_EQ(sys.particles().force[moverIndex()].norm(), 0.0);
   sys.run(5);  // into contact

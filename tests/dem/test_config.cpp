@@ -122,6 +122,20 @@ TEST(ConfigReader, ConvertedValuesReadBackFromTheResolvedText) {
   }
 }
 
+TEST(ConfigReader, BridgeDuringOverlapIsAChoiceWithThePapersDefault) {
+  const std::string wet = "name = \"w\"\n[material.capillary]\nlaw = \"willett_simple\"\n"
+                          "bridge_volume_nl = 42\ncontact_angle_deg = 0\n";
+  EXPECT_TRUE(configFromText(wet, "w.toml").material.capillary.duringOverlap);  // paper 3.3
+  const RunConfig off = configFromText(wet + "bridge_during_overlap = false\n", "w.toml");
+  EXPECT_FALSE(off.material.capillary.duringOverlap);
+  EXPECT_NE(off.sourceText.find("bridge_during_overlap = false"), std::string::npos);
+  EXPECT_FALSE(configFromText(off.sourceText, "copy.toml").material.capillary.duringOverlap);
+  expectRejected(wet + "bridge_during_overlap = \"no\"\n",
+                 {"bad.toml:6:", "material.capillary.bridge_during_overlap", "true or false"});
+  expectRejected(wet + "bridge_during_overlap = 0\n",
+                 {"bad.toml:6:", "material.capillary.bridge_during_overlap", "true or false"});
+}
+
 TEST(ConfigReader, SectorAngleIsConvertedOnceToRadians) {
   const RunConfig c = configFromText("name = \"s\"\n[cell]\nsector_angle_deg = 30\n", "s.toml");
   EXPECT_EQ(c.cell.sectorAngle.degrees(), 30.0);

@@ -38,7 +38,7 @@ TEST(Presets, EveryValidationRunIsValid) {
     EXPECT_NO_THROW(loadConfig(entry.path().string())) << entry.path();
     ++count;
   }
-  EXPECT_EQ(count, 4u);
+  EXPECT_EQ(count, 5u);
 }
 
 TEST(Presets, WetVariantsDifferFromTheirBaseOnlyInTheLiquid) {
