@@ -92,6 +92,23 @@ inline constexpr char config[] = "config", configFile[] = "configFile", version[
 inline constexpr char name[] = "name", runId[] = "runId", shearStartTime[] = "shearStartTime";
 }  // namespace metadata
 
+// The shear-band verdict (issue 10, item 3): did the run make a split-bottom shear band?
+// Text attributes of /metadata, written by every coarse graining (docs/coarse-graining.md,
+// "Shear-band verdict"); files written before them have none, and readers say so.
+namespace metadata {
+inline constexpr char shearBandVerdict[] = "shearBandVerdict",          // one of verdict::
+                      shearBandVerdictText[] = "shearBandVerdictText",  // the sentence
+                      staticBottomOmegaRatio[] = "staticBottomOmegaRatio";  // double, NaN: not measured
+}  // namespace metadata
+namespace verdict {
+inline constexpr char band[] = "band", notAssessed[] = "notAssessed",
+                      turnsWithOuterWall[] = "turnsWithOuterWall", leavesGap[] = "leavesGap",
+                      fitsFailed[] = "fitsFailed";
+// Every code but band and notAssessed (no rotating wall, no material) is a failed
+// experiment, a code of a later version included: its cells hold no split-bottom flow.
+inline bool isFailure(const std::string& code) { return code != band && code != notAssessed; }
+}  // namespace verdict
+
 // Every dataset carries a text attribute `units` (version 2): an SI unit, "1" for a
 // dimensionless quantity, "-" for what is no quantity (bit sets, codes, node indices).
 inline constexpr char unitsAttribute[] = "units";

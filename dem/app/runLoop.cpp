@@ -9,6 +9,7 @@
 #include "dem/app/snapshotList.hpp"
 #include "dem/app/stopSignal.hpp"
 #include "dem/coarse_graining/fieldsFile.hpp"
+#include "dem/experiments/splitBottom/staticBottomRotation.hpp"
 #include "dem/io/checkpointFile.hpp"
 #include "dem/io/runId.hpp"
 #include "dem/io/snapshotFile.hpp"
@@ -172,6 +173,7 @@ void RunLoop::afterChunk(Phase before) {
   if (sim_->phase() == Phase::shear) emitShearEvents(schedule_.stepOf(sim_->phaseTime()));
   if (sim_->step() >= nextProgress_) {
     say(progress_.line(*sim_));
+    checkStaticBottom();
     nextProgress_ = nextMultiple(sim_->step(), config_.output.progressInterval);
   }
   const double sinceCheckpoint = std::chrono::duration<double>(Clock::now() - lastCheckpoint_).count();
@@ -215,6 +217,22 @@ void RunLoop::emitShearEvents(std::int64_t k) {
   }
 }
 
+// The in-run check of a failed experiment (staticBottomRotation.hpp), from the particles
+// as they are (read only: the trajectory does not change), so that a user sees early
+// what the shear-band verdict of the fields will say at the end.
+void RunLoop::checkStaticBottom() {
+  if (staticBottomWarned_ || sim_->phase() != Phase::shear || sim_->phaseTime() < staticBottomCheckStart) return;
+  const StaticBottomRegion region = staticBottomRegion(config_);
+  const StaticBottomRotation now = staticBottomRotation(sim_->particles(), region, sim_->wallAngularVelocity());
+  if (!now.turnsWithWall()) return;
+  staticBottomWarned_ = true;
+  say("WARNING: at shear time " + number(sim_->phaseTime()) + " s the material over the static bottom turns with "
+      "the outer wall: omega/Omega = " + number(now.omegaRatio) + " (mass-weighted mean of the " +
+      std::to_string(now.particles) + " free particles at " + describe(region) + "; above " +
+      number(staticBottomRotationThreshold) + " the packing slides over the bottom as a block and no shear band "
+      "forms). The experiment is failing; its fields will say so (docs/coarse-graining.md, \"Shear-band verdict\")");
+}
+
 void RunLoop::checkpoint() {
   io::writeCheckpoint(folder_.checkpoint().string(), sim_->captureState(), config_);
   lastCheckpoint_ = Clock::now();
@@ -224,23 +242,29 @@ void RunLoop::checkpoint() {
 void RunLoop::finish() {
   checkpoint();
   const double seconds = progress_.sessionSeconds();
-  say("done: step " + std::to_string(sim_->step()) + ", t = " + number(sim_->time()) + " s; " +
-      std::to_string(sessionSteps_) + " steps in " + formatDuration(seconds) + " (" +
-      number(progress_.sessionRate(sim_->step())) + " steps/s)");
+  const std::string done = "done: step " + std::to_string(sim_->step()) + ", t = " + number(sim_->time()) + " s; " +
+                           std::to_string(sessionSteps_) + " steps in " + formatDuration(seconds) + " (" +
+                           number(progress_.sessionRate(sim_->step())) + " steps/s)";
   say("ParaView: open " + (folder_.root / "particles.pvd").string() +
       " and colour by omega_over_Omega (0 = at rest, 1 = turning with the outer wall)");
-  if (average_) writeAverage();
+  const std::string band = average_ ? writeAverage() : "";
+  // The summary comes last, with the shear-band verdict: a failed experiment is said.
+  say(done + (band.empty() ? "" : "; " + band));
 }
 
-void RunLoop::writeAverage() {
+// Writes the on-line average and its verdict; returns the verdict's summary ("" if none).
+std::string RunLoop::writeAverage() {
   if (average_->sampleCount() == 0) {
     say("on-line averaging took no samples (check [averaging] start_s, end_s, interval_s)");
-    return;
+    return "";
   }
-  cg::writeFields(folder_.fields().string(), average_->evaluate(), config_);
+  const cg::Fields fields = average_->evaluate();
+  cg::writeFields(folder_.fields().string(), fields, config_);
   say("fields: " + folder_.fields().string() + " (" + std::to_string(average_->sampleCount()) +
       " samples), " + cg::xdmfPathFor(folder_.fields().string()) + ", " +
       cg::csvPathFor(folder_.fields().string()));
+  say(cg::verdictLine(fields.verdict));
+  return cg::verdictSummary(fields.verdict);
 }
 
 }  // namespace wetgran::dem::app

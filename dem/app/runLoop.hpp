@@ -1,7 +1,9 @@
 #pragma once
 // The loop of one session of a run (dem/app/runDriver): advances the experiment
 // (SplitBottomRheometer) in chunks and, between chunks, writes what the output schedule asks for
-// (ParaView files, raw snapshots, the on-line average), prints the progress line,
+// (ParaView files, raw snapshots, the on-line average), prints the progress line (and,
+// while shearing, warns once if the material over the static bottom turns with the outer
+// wall: dem/experiments/splitBottom/staticBottomRotation.hpp),
 // checkpoints at the wall-clock interval, and stops cleanly on Ctrl-C, SIGTERM or
 // DriverOptions::stopAfterSteps (checkpoint first).
 #include <chrono>
@@ -52,8 +54,9 @@ class RunLoop {
   void onPhaseChange(Phase before);
   void emitShearEvents(std::int64_t k);
   void checkpoint();
+  void checkStaticBottom();
   void finish();
-  void writeAverage();
+  std::string writeAverage();
 
   RunConfig config_;
   RunFolder folder_;
@@ -71,6 +74,7 @@ class RunLoop {
   std::int64_t lastChunk_ = 0;   // steps asked for in the last chunk
   double shearStart_ = 0.0;
   std::int64_t lastShearEvent_ = -1;
+  bool staticBottomWarned_ = false;  // the in-run check warns once per session
   Clock::time_point lastCheckpoint_;
 };
 

@@ -1,12 +1,13 @@
 # dem/coarse_graining: the micro-macro transition (paper 4.1) as its own library:
 # coordinate system (cylindricalGrid), kernels, field set (cellSums), derived fields,
-# strain rate (Eq. 16), shear bands (Eq. 21), time averaging, and the fields file.
+# strain rate (Eq. 16), shear bands (Eq. 21) and their verdict, time averaging, and the fields file.
 add_library(wetgran_coarse_graining STATIC
   cylindricalGrid.cpp
   kernel.cpp
   cellSums.cpp
   strainRate.cpp
   shearBand.cpp
+  shearBandVerdict.cpp
   fields.cpp
   timeAverage.cpp
   fieldsFile.cpp

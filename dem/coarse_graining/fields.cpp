@@ -97,6 +97,7 @@ Fields deriveFields(const CellSums& sums, std::size_t samples, const Cylindrical
     f.flags[c] = flag;
   }
   f.shearBands = fitShearBands(f, avg.minParticles, rInner, rOuter);
+  f.verdict = judgeShearBand(f, config);
   return f;
 }
 

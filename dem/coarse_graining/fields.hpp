@@ -10,6 +10,7 @@
 #include "dem/coarse_graining/cylindricalBasis.hpp"
 #include "dem/coarse_graining/cylindricalGrid.hpp"
 #include "dem/coarse_graining/shearBand.hpp"
+#include "dem/coarse_graining/shearBandVerdict.hpp"
 #include "dem/config/parameters.hpp"
 
 namespace wetgran::dem::cg {
@@ -49,11 +50,12 @@ struct Fields {
   std::vector<std::uint32_t> flags;   // CellFlag bits
 
   std::vector<ShearBandFit> shearBands;  // one per row of cells, bottom to top
+  ShearBandVerdict verdict;              // band or failed experiment (shearBandVerdict.hpp)
 
   explicit Fields(const CylindricalGrid& g);
 };
 
-// Eq. 13-20, flags and shear bands from sums over `samples` snapshots.
+// Eq. 13-20, flags, shear bands and their verdict from sums over `samples` snapshots.
 Fields deriveFields(const CellSums& sums, std::size_t samples, const CylindricalGrid& grid,
                     const RunConfig& config);
 

@@ -157,6 +157,10 @@ void writeHdf5(const std::string& path, const std::string& shownPath, const Fiel
     file.setAttribute(m, a::outerRadius, config.cell.outerRadius);
     file.setFixedTextAttribute(m, a::stressSign, "compressive positive: sigma = (sum m v'v' - sum f_ij (x) l_ij) / V");
     file.setFixedTextAttribute(m, a::tensorOrder, "row-major in the local basis (r, phi, z)");
+    // The shear-band verdict (shearBandVerdict.hpp): wetgran-fit refuses a failed one.
+    file.setFixedTextAttribute(m, a::shearBandVerdict, f.verdict.code);
+    file.setFixedTextAttribute(m, a::shearBandVerdictText, f.verdict.sentence);
+    file.setAttribute(m, a::staticBottomOmegaRatio, f.verdict.staticBottomOmegaRatio);
   }
   for (const layout::DatasetUnit& u : layout::datasetUnits) {
     file.setFixedTextAttribute(in(u.group, u.name), layout::unitsAttribute, u.units);
@@ -237,6 +241,12 @@ Fields readFields(const std::string& path) {
   f.angularVelocity = meta(m::angularVelocity);
   f.particleDiameter = meta(m::particleDiameter);
   f.particleDensity = meta(m::particleDensity);
+  // Files written before the verdict keep its default, notAssessed.
+  if (file.hasAttribute(layout::metadataGroup, m::shearBandVerdict)) {
+    f.verdict.code = file.textAttribute(layout::metadataGroup, m::shearBandVerdict);
+    f.verdict.sentence = file.textAttribute(layout::metadataGroup, m::shearBandVerdictText);
+    f.verdict.staticBottomOmegaRatio = meta(m::staticBottomOmegaRatio);
+  }
   namespace c = layout::cell;
   const auto cell = [](const char* name) { return in(layout::cellsGroup, name); };
   f.phi = doubles(file, cell(c::phi), n);

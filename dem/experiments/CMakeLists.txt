@@ -4,5 +4,6 @@
 target_sources(wetgran_dem PRIVATE
   splitBottom/splitBottomCell.cpp
   splitBottom/splitBottomRheometer.cpp
+  splitBottom/staticBottomRotation.cpp
   capillaryBridge/capillaryBridgeValidation.cpp
   capillaryBridge/capillaryBridgeConfig.cpp)

@@ -25,6 +25,9 @@ struct CommonOptions {
   // DEM cells: their strain rate (paper Eq. 16, with the 1/2) is half of OpenFOAM's,
   // so their flow rules carry strainRateFactor 0.5 (docs/file-formats.md).
   double cellsStrainRateFactor = 0.5;
+  // DEM fields whose shear-band verdict is a failed experiment (docs/coarse-graining.md)
+  // are refused; with this they are fitted, with a warning on stderr and in the report.
+  bool acceptFailedBand = false;
 };
 
 struct MuIOptions {

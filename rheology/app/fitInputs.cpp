@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "common/atomicWrite.hpp"
+#include "common/fieldsLayout.hpp"
 #include "common/version.hpp"
 #include "rheology/fits/flowRules.hpp"
 #include "rheology/writers/flowRuleJson.hpp"
@@ -26,6 +27,34 @@ std::vector<std::string> rangeWarnings(const FitResult& f) {
   const FlowRule* rule = findFlowRule(f);
   if (rule && rule->rangeWarnings) rule->rangeWarnings(f, w);
   return w;
+}
+
+// The shear-band verdict of each DEM input (issue 10, item 3): the cells of a failed
+// experiment (no band, a band outside the gap) hold no split-bottom flow, and a flow
+// rule fitted to them would look as good as any; refused unless --accept-failed-band.
+// Returns one line per input for the selection text.
+std::string judgeShearBands(const CommonOptions& o, const CellTable& cells, std::vector<std::string>& warnings) {
+  std::string lines;
+  for (const CellTable::Run& run : cells.runs) {
+    const std::string file = run.file.string();
+    const std::string from = run.verdictFile == run.file ? "" : " (from " + run.verdictFile.string() + ")";
+    if (run.verdict.empty()) {
+      lines += "\nshear-band verdict of " + file + ": none recorded (a file written before the verdict, or a "
+               "cells.csv without its fields file): check its shearBands.csv yourself";
+      continue;
+    }
+    lines += "\nshear-band verdict of " + file + from + ": " + run.verdict + ": " + run.verdictText;
+    if (!fieldsLayout::verdict::isFailure(run.verdict)) continue;
+    const std::string what = file + from + " is a failed experiment (shear-band verdict " + run.verdict + "): " +
+                             run.verdictText;
+    if (!o.acceptFailedBand) {
+      throw std::runtime_error(what + ".\nIts cells hold no split-bottom shear flow, so a flow rule fitted to them "
+                               "would be wrong; rerun the experiment, or pass --accept-failed-band to fit them "
+                               "anyway (docs/rheology.md)");
+    }
+    warnings.push_back(what + "; fitted anyway (--accept-failed-band)");
+  }
+  return lines;
 }
 
 }  // namespace
@@ -94,9 +123,10 @@ Inputs load(const CommonOptions& o) {
     }
     in.cells.append(t);
   }
+  const std::string verdicts = judgeShearBands(o, in.cells, in.warnings);
   SelectionReport report;
   in.points = selectCells(in.cells, o.cells, report);
-  in.selection = report.describe();
+  in.selection = report.describe() + verdicts;
   in.diameter = o.particleDiameter;
   in.density = o.density;
   if (!in.diameter) {
@@ -135,6 +165,7 @@ void finish(const CommonOptions& o, const Inputs& in, Report report, const nlohm
   report.inputs = in.files;
   report.selection = in.selection;
   report.outputs.push_back(jsonName);
+  report.warnings.insert(report.warnings.begin(), in.warnings.begin(), in.warnings.end());
   for (const auto& f : report.fits) {
     for (const auto& w : rangeWarnings(f)) report.warnings.push_back(w);
   }

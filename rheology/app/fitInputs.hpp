@@ -29,6 +29,7 @@ struct Inputs {
   std::string selection;
   std::optional<double> diameter, density;  // for I and muICoeffs
   std::vector<std::string> files;
+  std::vector<std::string> warnings;  // for stderr and the report (finish)
 };
 
 // Reads and selects the inputs of one command.

@@ -35,6 +35,9 @@ void addCommon(CLI::App* cmd, CommonOptions& o) {
   cmd->add_option("--I-max", o.cells.iMax, "keep I <= I-max")->group(sel);
   cmd->add_option("--min-count", o.cells.minCount, "keep cells with at least this many particles")
       ->capture_default_str()->group(sel);
+  cmd->add_flag("--accept-failed-band", o.acceptFailedBand,
+               "fit DEM fields whose shear-band verdict is a failed experiment (refused without; warned with)")
+      ->group(sel);
   auto* rh = "Grain (I, muICoeffs) and rheometer data";
   cmd->add_option("--particle-diameter", o.particleDiameter,
                   "grain diameter in I [m] (default: /metadata of the cells; 1.8e-4 for rheometer data)")

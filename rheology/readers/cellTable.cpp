@@ -110,12 +110,28 @@ void requirePhysicalCells(const CellTable& t, const std::filesystem::path& file)
   }
 }
 
+std::filesystem::path fieldsFileBeside(const std::filesystem::path& csv) {
+  namespace layout = fieldsLayout;
+  const std::string name = csv.filename().string(), suffix = std::string(".") + layout::cellsCsvName;
+  if (name == layout::cellsCsvName) return csv.parent_path() / (std::string(layout::defaultStem) + ".h5");
+  if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0) {
+    return csv.parent_path() / (name.substr(0, name.size() - suffix.size()) + ".h5");
+  }
+  return {};
+}
+
 CellTable readCellTable(const std::filesystem::path& file) {
   if (!std::filesystem::exists(file)) {
     throw std::runtime_error("input file '" + file.string() + "' does not exist");
   }
-  CellTable t = isHdf5File(file) ? readCellTableHdf5(file) : readCellTableCsv(file);
+  const bool hdf5 = isHdf5File(file);
+  CellTable t = hdf5 ? readCellTableHdf5(file) : readCellTableCsv(file);
   requirePhysicalCells(t, file);
+  // A cells.csv carries no verdict; the fields file written with it does.
+  const std::filesystem::path beside = hdf5 ? std::filesystem::path() : fieldsFileBeside(file);
+  if (!beside.empty() && std::filesystem::exists(beside) && isHdf5File(beside)) {
+    readShearBandVerdict(beside, t.runs.at(0));
+  }
   return t;
 }
 

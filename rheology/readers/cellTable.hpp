@@ -39,6 +39,11 @@ struct CellTable {
     std::optional<double> particleDiameter;  // [m], /metadata attribute
     std::optional<double> particleDensity;   // [kg/m^3], /metadata attribute
     std::string version;
+    // The run's shear-band verdict (fieldsLayout::verdict; docs/coarse-graining.md) and
+    // its sentence, from /metadata or, for a cells.csv, from the fields file beside it
+    // (verdictFile); empty where none is recorded (files written before it).
+    std::string verdict, verdictText;
+    std::filesystem::path verdictFile;
   };
   std::vector<Run> runs;
 
@@ -69,6 +74,12 @@ void requirePhysicalCells(const CellTable& t, const std::filesystem::path& file)
 CellTable readCellTable(const std::filesystem::path& file);
 CellTable readCellTableHdf5(const std::filesystem::path& file);
 CellTable readCellTableCsv(const std::filesystem::path& file);
+
+// The fields file that writes `csv` beside it (fields.h5 for cells.csv, STEM.h5 for
+// STEM.cells.csv: common/fieldsLayout.hpp), or "" for a file of another name.
+std::filesystem::path fieldsFileBeside(const std::filesystem::path& csv);
+// The shear-band verdict of the fields file `h5` into `run` (left empty if it has none).
+void readShearBandVerdict(const std::filesystem::path& h5, CellTable::Run& run);
 
 // True if the file starts with the HDF5 signature.
 bool isHdf5File(const std::filesystem::path& file);

@@ -50,7 +50,19 @@ void requireFieldsFormat(const Hdf5File& file) {
   }
 }
 
+void readVerdict(const Hdf5File& file, CellTable::Run& run) {
+  namespace m = layout::metadata;
+  run.verdict = readStringAttribute(file, m::shearBandVerdict);
+  if (run.verdict.empty()) return;
+  run.verdictText = readStringAttribute(file, m::shearBandVerdictText);
+  run.verdictFile = file.path();
+}
+
 }  // namespace
+
+void readShearBandVerdict(const std::filesystem::path& h5, CellTable::Run& run) {
+  readVerdict(Hdf5File(h5.string(), Hdf5File::Mode::read), run);
+}
 
 bool isHdf5File(const std::filesystem::path& file) { return common::isHdf5File(file.string()); }
 
@@ -87,6 +99,7 @@ CellTable readCellTableHdf5(const std::filesystem::path& file) {
   run.particleDiameter = readNumberAttribute(h5, m::particleDiameter);
   run.particleDensity = readNumberAttribute(h5, m::particleDensity);
   run.version = readStringAttribute(h5, m::version);
+  readVerdict(h5, run);
   t.runs.push_back(run);
   return t;
 }

@@ -1,7 +1,8 @@
 // On-line and off-line coarse graining agree: a small run with averaging.online
 // writes RUN/fields.h5 at its end; `coarse-grain RUN` recomputes the same fields from
 // the saved snapshots, and the two cells.csv tables are identical. A run folder
-// without snapshots is refused with a message naming the folder.
+// without snapshots is refused with a message naming the folder. Both print the same
+// shear-band verdict.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -11,6 +12,7 @@
 #include "tests/dem/test_io_folder.hpp"
 #include "dem/app/coarseGrainCommand.hpp"
 #include "dem/app/runDriver.hpp"
+#include "dem/coarse_graining/fieldsFile.hpp"
 #include "dem/config/configReader.hpp"
 
 namespace fs = std::filesystem;
@@ -72,6 +74,17 @@ TEST(CoarseGrainCommand, OfflineFromSnapshotsEqualsOnline) {
       run.string(), app::CoarseGrainOptions{"", (root / "offline" / "fields.h5").string()}, out);
   EXPECT_EQ(samples, 3u);  // 0.01, 0.02, 0.03 s
   EXPECT_EQ(slurp(root / "offline" / "cells.csv"), online);
+  // The same shear-band verdict on-line and off-line (issue 10, item 3): one line in the
+  // run's log and in coarse-grain's output, and in the run's final summary line.
+  const cg::ShearBandVerdict onlineVerdict = cg::readFields((run / "fields.h5").string()).verdict;
+  const std::string verdict = cg::verdictLine(onlineVerdict);
+  EXPECT_EQ(cg::readFields((root / "offline" / "fields.h5").string()).verdict.sentence,
+            onlineVerdict.sentence);
+  EXPECT_NE(log.str().find(verdict + "\n"), std::string::npos) << log.str();
+  EXPECT_NE(out.str().find(verdict + "\n"), std::string::npos) << out.str();
+  const std::string last = log.str().substr(log.str().rfind("\n", log.str().size() - 2) + 1);
+  EXPECT_EQ(last.rfind("done: step ", 0), 0u) << last;
+  EXPECT_NE(last.find("; " + cg::verdictSummary(onlineVerdict) + "\n"), std::string::npos) << last;
   fs::remove_all(root);
 }
 

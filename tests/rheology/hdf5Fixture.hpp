@@ -1,7 +1,7 @@
 #pragma once
 // Writes a CellTable as fields.h5 (docs/file-formats.md layout, names from
 // common/fieldsLayout.hpp) for the reader tests, with hooks to break it: a column left
-// out, one of a different length.
+// out, one of a different length; with a shear-band verdict or without.
 #include <filesystem>
 #include <string>
 
@@ -15,6 +15,7 @@ struct Hdf5FixtureOptions {
   std::string omitColumn;       // leave this dataset out
   std::string shortColumn;      // write this one with one entry less
   bool withMetadata = true;
+  std::string verdict, verdictText;  // the shear-band verdict in /metadata; "" = none (an older file)
 };
 
 inline void writeCellTableHdf5(const std::filesystem::path& file, const CellTable& t,
@@ -37,6 +38,10 @@ inline void writeCellTableHdf5(const std::filesystem::path& file, const CellTabl
     h5.setAttribute(meta, layout::metadata::particleDiameter, *t.runs.at(0).particleDiameter);
     h5.setAttribute(meta, layout::metadata::particleDensity, *t.runs.at(0).particleDensity);
     h5.setAttribute(meta, layout::metadata::version, std::string("test-fixture"));
+    if (!o.verdict.empty()) {
+      h5.setFixedTextAttribute(meta, layout::metadata::shearBandVerdict, o.verdict);
+      h5.setFixedTextAttribute(meta, layout::metadata::shearBandVerdictText, o.verdictText);
+    }
   }
   h5.close();
 }

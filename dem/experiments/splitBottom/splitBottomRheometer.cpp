@@ -190,6 +190,10 @@ double SplitBottomRheometer::kineticEnergy() const { return impl_->dem->kineticE
 std::size_t SplitBottomRheometer::particleCount() const { return impl_->dem->particles().size(); }
 std::size_t SplitBottomRheometer::freeParticleCount() const { return impl_->freeCount; }
 const RunConfig& SplitBottomRheometer::config() const { return impl_->config; }
+const Particles& SplitBottomRheometer::particles() const { return impl_->dem->particles(); }
+double SplitBottomRheometer::wallAngularVelocity() const {
+  return impl_->phase == Phase::shear ? impl_->omega() : 0.0;
+}
 
 RheometerState SplitBottomRheometer::captureState() const {
   RheometerState s;
@@ -215,7 +219,7 @@ Snapshot SplitBottomRheometer::snapshot() const {
   s.shearTime = 0.0;
   if (m.phase == Phase::shear) s.shearTime = m.dem->time() - m.phaseStart;
   if (m.phase == Phase::done) s.shearTime = m.config.protocol.shearDuration;
-  s.wallAngularVelocity = m.phase == Phase::shear ? m.omega() : 0.0;
+  s.wallAngularVelocity = wallAngularVelocity();
   s.id = p.id;
   s.mobility = p.mobility;
   s.radius = p.radius;

@@ -37,6 +37,8 @@ class SplitBottomRheometer {
 
   RheometerState captureState() const;  // for checkpoints
   Snapshot snapshot() const;             // positions, velocities, contacts (for output/CG)
+  const Particles& particles() const;    // the engine's arrays now, read only (in-run checks)
+  double wallAngularVelocity() const;    // Omega of the rotating walls now [rad/s] (0 but in shear)
   const RunConfig& config() const;
 
  private:
