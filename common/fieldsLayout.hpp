@@ -102,7 +102,8 @@ inline constexpr char shearBandVerdict[] = "shearBandVerdict",          // one o
 }  // namespace metadata
 namespace verdict {
 inline constexpr char band[] = "band", notAssessed[] = "notAssessed",
-                      turnsWithOuterWall[] = "turnsWithOuterWall", leavesGap[] = "leavesGap",
+                      turnsWithOuterWall[] = "turnsWithOuterWall", offSplit[] = "offSplit",
+                      leavesGap[] = "leavesGap",
                       fitsFailed[] = "fitsFailed";
 // Every code but band and notAssessed (no rotating wall, no material) is a failed
 // experiment, a code of a later version included: its cells hold no split-bottom flow.

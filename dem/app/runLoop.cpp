@@ -230,7 +230,8 @@ void RunLoop::checkStaticBottom() {
       "the outer wall: omega/Omega = " + number(now.omegaRatio) + " (mass-weighted mean of the " +
       std::to_string(now.particles) + " free particles at " + describe(region) + "; above " +
       number(staticBottomRotationThreshold) + " the packing slides over the bottom as a block and no shear band "
-      "forms). The experiment is failing; its fields will say so (docs/coarse-graining.md, \"Shear-band verdict\")");
+      "forms). The experiment is failing unless this passes; the shear-band verdict of the averaged fields "
+      "decides (docs/coarse-graining.md, \"Shear-band verdict\")");
 }
 
 void RunLoop::checkpoint() {

@@ -13,6 +13,11 @@ namespace {
 
 namespace code = fieldsLayout::verdict;
 
+// The band starts at the split (Fenistein & van Hecke 2003; paper Fig. 9): R_c of its
+// lowest row lies within this many d_P of r_s. The validation runs (docs/validation.md:
+// 30 and 20 degree sectors, dry and wet) have it within 1.2 d_P at z = 2 mm.
+constexpr double splitToleranceDiameters = 2.0;
+
 std::string mm(double metres) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.3g mm", metres * 1e3);
@@ -88,6 +93,20 @@ ShearBandVerdict judgeShearBand(const Fields& f, const RunConfig& config) {
                        ratio(v.staticBottomOmegaRatio) + " over " + describe(region) + ", r_s = " +
                        mm(config.cell.splitRadius) + "; a band keeps it near 0)");
   }
+  // The band's foot: its lowest good row, if that lies in the rows over the bottom.
+  const double rs = config.cell.splitRadius, d = config.material.diameter;
+  if (lowest && lowest->z <= region.zMax && std::abs(lowest->centre - rs) > splitToleranceDiameters * d) {
+    if (failures.empty()) v.code = code::offSplit;
+    const bool inside = lowest->centre < rs;
+    char off[48];
+    std::snprintf(off, sizeof off, "%.3g mm (%.2g d_P)", std::abs(lowest->centre - rs) * 1e3,
+                  std::abs(lowest->centre - rs) / d);
+    failures.push_back("the band does not start at the split: R_c = " + mm(lowest->centre) + " at z = " +
+                       mm(lowest->z) + ", " + off + (inside ? " inside" : " outside") + " r_s = " + mm(rs) +
+                       " (a band starts within 2 d_P of it): the material over the " +
+                       (inside ? "static bottom near the split turns with the outer wall"
+                               : "rotating bottom near the split stays behind it"));
+  }
   if (2 * v.outsideRows > v.fittedRows) {
     if (failures.empty()) v.code = code::leavesGap;
     failures.push_back("the band leaves the gap (" + mm(ri) + ", " + mm(ro) + ") at z = " + mm(firstOutside->z) +
@@ -122,7 +141,7 @@ ShearBandVerdict judgeShearBand(const Fields& f, const RunConfig& config) {
 std::string verdictLine(const ShearBandVerdict& v) {
   if (!v.failed()) return "shear-band verdict: " + v.sentence;
   return "WARNING: failed experiment (shear-band verdict " + v.code + "): " + v.sentence +
-         ". These fields hold no split-bottom flow: wetgran-fit refuses them unless given --accept-failed-band "
+         ". These fields do not hold the split-bottom flow: wetgran-fit refuses them unless given --accept-failed-band "
          "(docs/coarse-graining.md, \"Shear-band verdict\")";
 }
 

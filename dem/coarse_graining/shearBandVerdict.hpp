@@ -7,6 +7,9 @@
 //  - turnsWithOuterWall: the mass-weighted mean omega / Omega of the cells over the static
 //    bottom (dem/experiments/splitBottom/staticBottomRotation.hpp: the region and the
 //    threshold 0.5) exceeds the threshold: the packing slides over the bottom as a block;
+//  - offSplit: the band's lowest good row, if it lies over the bottom (z within the
+//    static-bottom region's top), puts R_c more than 2 d_P from the split r_s: the bottom
+//    does not hold the material near the split;
 //  - leavesGap: more than half of the fitted rows put R_c outside (r_i, r_o);
 //  - fitsFailed: more than half of the fitted rows failed: not converged, R_c outside
 //    (r_i, r_o), or W wider than the gap r_o - r_i (a band wider than the cell is none).

@@ -30,7 +30,7 @@ std::vector<std::string> rangeWarnings(const FitResult& f) {
 }
 
 // The shear-band verdict of each DEM input (issue 10, item 3): the cells of a failed
-// experiment (no band, a band outside the gap) hold no split-bottom flow, and a flow
+// experiment (no band, a band off the split or outside the gap) do not hold the split-bottom flow, and a flow
 // rule fitted to them would look as good as any; refused unless --accept-failed-band.
 // Returns one line per input for the selection text.
 std::string judgeShearBands(const CommonOptions& o, const CellTable& cells, std::vector<std::string>& warnings) {
@@ -48,7 +48,7 @@ std::string judgeShearBands(const CommonOptions& o, const CellTable& cells, std:
     const std::string what = file + from + " is a failed experiment (shear-band verdict " + run.verdict + "): " +
                              run.verdictText;
     if (!o.acceptFailedBand) {
-      throw std::runtime_error(what + ".\nIts cells hold no split-bottom shear flow, so a flow rule fitted to them "
+      throw std::runtime_error(what + ".\nIts cells do not hold the split-bottom shear flow, so a flow rule fitted to them "
                                "would be wrong; rerun the experiment, or pass --accept-failed-band to fit them "
                                "anyway (docs/rheology.md)");
     }

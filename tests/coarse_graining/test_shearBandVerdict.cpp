@@ -96,6 +96,23 @@ TEST(ShearBandVerdict, RigidRotationOverTheStaticBottomTurnsWithTheOuterWall) {
   }
 }
 
+// The band of issue 10's quick wet run: it starts 4 d_P inside the split (the bottom does not
+// hold the material near it), though the material further in is at rest.
+TEST(ShearBandVerdict, BandThatDoesNotStartAtTheSplitIsOffSplit) {
+  const RunConfig config = cellConfig();
+  const Fields f = averaged(config, lattice(config, [](double r, double z) {
+    return 0.5 + 0.5 * std::erf((r - (0.034 - 0.3 * z)) / 0.004);
+  }));
+  EXPECT_LT(f.verdict.staticBottomOmegaRatio, staticBottomRotationThreshold);
+  EXPECT_EQ(f.verdict.code, code::offSplit) << f.verdict.sentence;
+  EXPECT_TRUE(f.verdict.failed());
+  EXPECT_EQ(f.verdict.sentence.rfind("the band does not start at the split: R_c = 33.", 0), 0u) << f.verdict.sentence;
+  EXPECT_NE(f.verdict.sentence.find("d_P) inside r_s = 40 mm (a band starts within 2 d_P of it): the material over "
+                                    "the static bottom near the split turns with the outer wall"),
+            std::string::npos)
+      << f.verdict.sentence;
+}
+
 // Fields of the cell with no material over the static bottom and the given band rows.
 Fields withRows(const RunConfig& config, const std::vector<ShearBandFit>& rows) {
   Fields f(CylindricalGrid::fromConfig(config));

@@ -15,11 +15,12 @@ struct Hdf5FixtureOptions {
   std::string omitColumn;       // leave this dataset out
   std::string shortColumn;      // write this one with one entry less
   bool withMetadata = true;
-  std::string verdict, verdictText;  // the shear-band verdict in /metadata; "" = none (an older file)
 };
 
+// verdict, verdictText: the shear-band verdict in /metadata; "" = none (an older file).
 inline void writeCellTableHdf5(const std::filesystem::path& file, const CellTable& t,
-                               const Hdf5FixtureOptions& o = {}) {
+                               const Hdf5FixtureOptions& o = {}, const std::string& verdict = "",
+                               const std::string& verdictText = "") {
   namespace layout = fieldsLayout;
   common::Hdf5File h5(file.string(), common::Hdf5File::Mode::create);
   h5.createGroup(layout::cellsGroup);
@@ -38,9 +39,9 @@ inline void writeCellTableHdf5(const std::filesystem::path& file, const CellTabl
     h5.setAttribute(meta, layout::metadata::particleDiameter, *t.runs.at(0).particleDiameter);
     h5.setAttribute(meta, layout::metadata::particleDensity, *t.runs.at(0).particleDensity);
     h5.setAttribute(meta, layout::metadata::version, std::string("test-fixture"));
-    if (!o.verdict.empty()) {
-      h5.setFixedTextAttribute(meta, layout::metadata::shearBandVerdict, o.verdict);
-      h5.setFixedTextAttribute(meta, layout::metadata::shearBandVerdictText, o.verdictText);
+    if (!verdict.empty()) {
+      h5.setFixedTextAttribute(meta, layout::metadata::shearBandVerdict, verdict);
+      h5.setFixedTextAttribute(meta, layout::metadata::shearBandVerdictText, verdictText);
     }
   }
   h5.close();

@@ -22,10 +22,7 @@ const char* failedText = "no band: the material over the static bottom turns wit
 
 std::filesystem::path fieldsWith(const TempFolder& dir, const std::string& code, const std::string& text) {
   const auto file = dir.path() / "fields.h5";
-  fixtures::Hdf5FixtureOptions o;
-  o.verdict = code;
-  o.verdictText = text;
-  fixtures::writeCellTableHdf5(file, fixtures::muICells({}, 200, 0.01, 5), o);
+  fixtures::writeCellTableHdf5(file, fixtures::muICells({}, 200, 0.01, 5), {}, code, text);
   return file;
 }
 
