@@ -105,6 +105,7 @@ Fields deriveFields(const CellSums& sums, std::size_t samples, const Cylindrical
   Fields f = deriveCellFields(sums, samples, grid, config);
   f.errors = std::move(errors);
   f.shearBands = fitShearBands(f, config.averaging.minParticles, config.cell.innerRadius, config.cell.outerRadius);
+  f.verdict = judgeShearBand(f, config);
   return f;
 }
 

@@ -11,6 +11,7 @@
 #include "dem/coarse_graining/cylindricalBasis.hpp"
 #include "dem/coarse_graining/cylindricalGrid.hpp"
 #include "dem/coarse_graining/shearBand.hpp"
+#include "dem/coarse_graining/shearBandVerdict.hpp"
 #include "dem/config/parameters.hpp"
 
 namespace wetgran::dem::cg {
@@ -51,6 +52,7 @@ struct Fields {
   FieldErrors errors;                 // time-series errors (block averaging); empty if not estimated
 
   std::vector<ShearBandFit> shearBands;  // one per row of cells, bottom to top
+  ShearBandVerdict verdict;              // band or failed experiment (shearBandVerdict.hpp)
 
   explicit Fields(const CylindricalGrid& g);
 };
@@ -58,7 +60,8 @@ struct Fields {
 // Eq. 13-20 and flags from sums over `samples` snapshots (no shear bands).
 Fields deriveCellFields(const CellSums& sums, std::size_t samples, const CylindricalGrid& grid,
                         const RunConfig& config);
-// The same and the shear bands of Eq. 21 (weighted by `errors` where given).
+// The same, the shear bands of Eq. 21 (weighted by `errors` where given) and their
+// verdict (shearBandVerdict.hpp).
 Fields deriveFields(const CellSums& sums, std::size_t samples, const CylindricalGrid& grid,
                     const RunConfig& config, FieldErrors errors = {});
 

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "common/atomicWrite.hpp"
+#include "common/fieldsLayout.hpp"
 #include "common/version.hpp"
 #include "rheology/fits/flowRules.hpp"
 #include "rheology/writers/flowRuleJson.hpp"
@@ -16,6 +17,34 @@ namespace {
 // Paper section 2: F35 sand, d_P = 0.18 mm, bulk density ~1400 kg/m^3 (Eq. 3).
 constexpr double kRheometerGrainDiameter = 1.8e-4;
 constexpr double kRheometerBulkDensity = 1400.0;
+
+// The shear-band verdict of each DEM input (issue 10, item 3): the cells of a failed
+// experiment (no band, a band off the split or outside the gap) do not hold the split-bottom flow, and a flow
+// rule fitted to them would look as good as any; refused unless --accept-failed-band.
+// Returns one line per input for the selection text.
+std::string judgeShearBands(const CommonOptions& o, const CellTable& cells, std::vector<std::string>& warnings) {
+  std::string lines;
+  for (const CellTable::Run& run : cells.runs) {
+    const std::string file = run.file.string();
+    const std::string from = run.verdictFile == run.file ? "" : " (from " + run.verdictFile.string() + ")";
+    if (run.verdict.empty()) {
+      lines += "\nshear-band verdict of " + file + ": none recorded (a file written before the verdict, or a "
+               "cells.csv without its fields file): check its shearBands.csv yourself";
+      continue;
+    }
+    lines += "\nshear-band verdict of " + file + from + ": " + run.verdict + ": " + run.verdictText;
+    if (!fieldsLayout::verdict::isFailure(run.verdict)) continue;
+    const std::string what = file + from + " is a failed experiment (shear-band verdict " + run.verdict + "): " +
+                             run.verdictText;
+    if (!o.acceptFailedBand) {
+      throw std::runtime_error(what + ".\nIts cells do not hold the split-bottom shear flow, so a flow rule fitted to them "
+                               "would be wrong; rerun the experiment, or pass --accept-failed-band to fit them "
+                               "anyway (docs/rheology.md)");
+    }
+    warnings.push_back(what + "; fitted anyway (--accept-failed-band)");
+  }
+  return lines;
+}
 
 }  // namespace
 
@@ -83,9 +112,10 @@ Inputs load(const CommonOptions& o) {
     }
     in.cells.append(t);
   }
+  const std::string verdicts = judgeShearBands(o, in.cells, in.warnings);
   SelectionReport report;
   in.points = selectCells(in.cells, o.cells, report);
-  in.selection = report.describe();
+  in.selection = report.describe() + verdicts;
   in.diameter = o.particleDiameter;
   in.density = o.density;
   if (!in.diameter) {
@@ -128,6 +158,7 @@ void finish(const CommonOptions& o, const Inputs& in, Report report, const nlohm
   // checked by each law's flow-rule row: reported on stderr and in the report; the
   // flowRule is still written (with the warning in its header), so that the user sees
   // the numbers.
+  report.warnings.insert(report.warnings.begin(), in.warnings.begin(), in.warnings.end());
   for (const auto& f : report.fits) {
     for (const auto& w : flowRuleWarnings(f)) report.warnings.push_back(w);
   }

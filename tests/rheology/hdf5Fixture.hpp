@@ -1,7 +1,7 @@
 #pragma once
 // Writes a CellTable as fields.h5 (docs/file-formats.md layout, names from
 // common/fieldsLayout.hpp) for the reader tests, with hooks to break it: a column left
-// out, one of a different length.
+// out, one of a different length; with a shear-band verdict or without.
 #include <filesystem>
 #include <string>
 
@@ -17,8 +17,10 @@ struct Hdf5FixtureOptions {
   bool withMetadata = true;
 };
 
+// verdict, verdictText: the shear-band verdict in /metadata; "" = none (an older file).
 inline void writeCellTableHdf5(const std::filesystem::path& file, const CellTable& t,
-                               const Hdf5FixtureOptions& o = {}) {
+                               const Hdf5FixtureOptions& o = {}, const std::string& verdict = "",
+                               const std::string& verdictText = "") {
   namespace layout = fieldsLayout;
   common::Hdf5File h5(file.string(), common::Hdf5File::Mode::create);
   h5.createGroup(layout::cellsGroup);
@@ -37,6 +39,10 @@ inline void writeCellTableHdf5(const std::filesystem::path& file, const CellTabl
     h5.setAttribute(meta, layout::metadata::particleDiameter, *t.runs.at(0).particleDiameter);
     h5.setAttribute(meta, layout::metadata::particleDensity, *t.runs.at(0).particleDensity);
     h5.setAttribute(meta, layout::metadata::version, std::string("test-fixture"));
+    if (!verdict.empty()) {
+      h5.setFixedTextAttribute(meta, layout::metadata::shearBandVerdict, verdict);
+      h5.setFixedTextAttribute(meta, layout::metadata::shearBandVerdictText, verdictText);
+    }
   }
   h5.close();
 }
