@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace wetgran::fieldsLayout {
 
@@ -66,10 +67,23 @@ namespace band {
 inline constexpr char z[] = "z", Rc[] = "Rc", RcError[] = "RcError", W[] = "W", WError[] = "WError",
                       A[] = "A", AError[] = "AError", B[] = "B", BError[] = "BError",
                       rmsResidual[] = "rmsResidual", points[] = "points", status[] = "status";
+// How well the averaging resolves the band (issue 10, item 4; dem/coarse_graining/
+// bandResolution.hpp): W with the averaging blur removed, its error, gammadot at the band
+// centre over the profile's own (closed form), and a code (BandResolutionCode).
+inline constexpr char WCorrected[] = "WCorrected", WCorrectedError[] = "WCorrectedError",
+                      centreStrainRateRatio[] = "centreStrainRateRatio", resolution[] = "resolution";
 }  // namespace band
-inline constexpr std::array<const char*, 12> shearBandColumns{
+inline constexpr std::array<const char*, 16> shearBandColumns{
     band::z, band::Rc, band::RcError, band::W,           band::WError, band::A,
-    band::AError, band::B, band::BError, band::rmsResidual, band::points, band::status};
+    band::AError, band::B, band::BError, band::rmsResidual, band::points, band::status,
+    band::WCorrected, band::WCorrectedError, band::centreStrainRateRatio, band::resolution};
+
+// Codes of /shearBand/resolution.
+enum BandResolutionCode : std::uint32_t {
+  bandResolved = 0u,    // gammadot at the band centre within 10 % of the profile's
+  bandUnresolved = 1u,  // more than 10 % low: the cells are too large for this W
+  noBandFitted = 2u,    // the row's fit did not converge, found no band in the gap, or a flat profile
+};
 
 // Datasets of /xdmf: the mesh fields.xdmf draws.
 namespace xdmf {
@@ -90,6 +104,25 @@ inline constexpr char config[] = "config", configFile[] = "configFile", version[
 // simulated time at which the shear began (timeStart, timeEnd are simulated times; the
 // shear time of a sample is t - shearStartTime; version 1 stored shear times there).
 inline constexpr char name[] = "name", runId[] = "runId", shearStartTime[] = "shearStartTime";
+// What the averaging cannot resolve (issue 10, items 3-4): one warning per line, "" if
+// none (text). Absent from files written before it.
+inline constexpr char averagingWarnings[] = "averagingWarnings";
+// The text of averagingWarnings from its lines, and back.
+inline std::string joinLines(const std::vector<std::string>& lines) {
+  std::string text;
+  for (const std::string& line : lines) text += (text.empty() ? "" : "\n") + line;
+  return text;
+}
+inline std::vector<std::string> splitLines(const std::string& text) {
+  std::vector<std::string> lines;
+  for (std::size_t start = 0; start < text.size();) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    if (end > start) lines.push_back(text.substr(start, end - start));
+    start = end + 1;
+  }
+  return lines;
+}
 }  // namespace metadata
 
 // Every dataset carries a text attribute `units` (version 2): an SI unit, "1" for a
@@ -100,7 +133,7 @@ struct DatasetUnit {
   const char* name;
   const char* units;
 };
-inline constexpr std::array<DatasetUnit, 33> datasetUnits{{
+inline constexpr std::array<DatasetUnit, 37> datasetUnits{{
     {cellsGroup, cell::r, "m"},          {cellsGroup, cell::z, "m"},
     {cellsGroup, cell::phi, "1"},        {cellsGroup, cell::gammadot, "1/s"},
     {cellsGroup, cell::tau, "Pa"},       {cellsGroup, cell::p, "Pa"},
@@ -117,6 +150,8 @@ inline constexpr std::array<DatasetUnit, 33> datasetUnits{{
     {shearBandGroup, band::AError, "1"}, {shearBandGroup, band::B, "1"},
     {shearBandGroup, band::BError, "1"}, {shearBandGroup, band::rmsResidual, "1"},
     {shearBandGroup, band::points, "1"}, {shearBandGroup, band::status, "-"},
+    {shearBandGroup, band::WCorrected, "m"}, {shearBandGroup, band::WCorrectedError, "m"},
+    {shearBandGroup, band::centreStrainRateRatio, "1"}, {shearBandGroup, band::resolution, "-"},
     {xdmfGroup, xdmf::nodes, "m"},       {xdmfGroup, xdmf::quads, "-"},
 }};
 

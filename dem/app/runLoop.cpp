@@ -237,10 +237,13 @@ void RunLoop::writeAverage() {
     say("on-line averaging took no samples (check [averaging] start_s, end_s, interval_s)");
     return;
   }
-  cg::writeFields(folder_.fields().string(), average_->evaluate(), config_);
+  const cg::Fields fields = average_->evaluate();
+  cg::writeFields(folder_.fields().string(), fields, config_);
   say("fields: " + folder_.fields().string() + " (" + std::to_string(average_->sampleCount()) +
       " samples), " + cg::xdmfPathFor(folder_.fields().string()) + ", " +
       cg::csvPathFor(folder_.fields().string()));
+  // What the averaging cannot resolve is said, not hidden (also in /metadata averagingWarnings).
+  for (const std::string& w : fields.warnings) say("warning: fields: " + w);
 }
 
 }  // namespace wetgran::dem::app

@@ -7,7 +7,9 @@ add_library(wetgran_coarse_graining STATIC
   cellSums.cpp
   strainRate.cpp
   shearBand.cpp
+  bandResolution.cpp
   fields.cpp
+  averagingWarnings.cpp
   timeAverage.cpp
   fieldsFile.cpp
   fieldsCompanions.cpp)

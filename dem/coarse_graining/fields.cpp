@@ -4,6 +4,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "dem/coarse_graining/averagingWarnings.hpp"
 #include "dem/coarse_graining/strainRate.hpp"
 
 namespace wetgran::dem::cg {
@@ -97,7 +98,17 @@ Fields deriveFields(const CellSums& sums, std::size_t samples, const Cylindrical
     f.flags[c] = flag;
   }
   f.shearBands = fitShearBands(f, avg.minParticles, rInner, rOuter);
+  f.bandResolution = resolveShearBands(f, avg);
+  f.warnings = averagingWarnings(f, avg);
   return f;
+}
+
+std::vector<BandResolution> resolveShearBands(const Fields& f, const CoarseGrainingParameters& avg) {
+  const double h = f.grid.radialSize();
+  const double variance = averagingVariance(avg.kernel, avg.kernelWidth, h);
+  std::vector<BandResolution> out;
+  for (const ShearBandFit& fit : f.shearBands) out.push_back(bandResolution(fit, variance, h));
+  return out;
 }
 
 std::vector<ShearBandFit> fitShearBands(const Fields& f, double minParticles, double rInner, double rOuter) {

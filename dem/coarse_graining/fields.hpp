@@ -1,11 +1,14 @@
 #pragma once
 // The coarse-grained fields of one run (paper 4.1): the (r, z) grid, Eq. 13-15 per cell,
 // the derived fields of Eq. 16-20 and mu = |tau|/p, quality flags, and the shear-band
-// fits of Eq. 21 per height. Written by fieldsFile (layout in docs/file-formats.md).
+// fits of Eq. 21 per height with how well the grid resolves them, and the warnings of
+// what the averaging cannot resolve. Written by fieldsFile (layout in docs/file-formats.md).
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "common/fieldsLayout.hpp"
+#include "dem/coarse_graining/bandResolution.hpp"
 #include "dem/coarse_graining/cellSums.hpp"
 #include "dem/coarse_graining/cylindricalBasis.hpp"
 #include "dem/coarse_graining/cylindricalGrid.hpp"
@@ -49,6 +52,8 @@ struct Fields {
   std::vector<std::uint32_t> flags;   // CellFlag bits
 
   std::vector<ShearBandFit> shearBands;  // one per row of cells, bottom to top
+  std::vector<BandResolution> bandResolution;  // one per row: blur-corrected W, resolved or not
+  std::vector<std::string> warnings;           // what the averaging cannot resolve (averagingWarnings)
 
   explicit Fields(const CylindricalGrid& g);
 };
@@ -63,5 +68,8 @@ double shearStressMagnitude(const Mat3& sigma);
 // Eq. 21 at every row of `fields` from the cells that hold enough particles.
 std::vector<ShearBandFit> fitShearBands(const Fields& fields, double minParticles, double rInner,
                                         double rOuter);
+
+// How well the radial cells and the kernel of `averaging` resolve each fit (bandResolution.hpp).
+std::vector<BandResolution> resolveShearBands(const Fields& fields, const CoarseGrainingParameters& averaging);
 
 }  // namespace wetgran::dem::cg

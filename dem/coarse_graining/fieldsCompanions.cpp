@@ -92,11 +92,17 @@ void writeCellsCsv(const std::string& path, const Fields& f) {
 void writeShearBandsCsv(const std::string& path, const Fields& f) {
   std::ostringstream out;
   out.precision(10);
-  out << header(layout::shearBandColumns);  // z,Rc,RcError,W,WError,A,AError,B,BError,rmsResidual,points,status
-  for (const ShearBandFit& b : f.shearBands) {
+  // z,Rc,RcError,W,WError,A,AError,B,BError,rmsResidual,points,status,
+  // WCorrected,WCorrectedError,centreStrainRateRatio,resolution
+  out << header(layout::shearBandColumns);
+  for (std::size_t k = 0; k < f.shearBands.size(); ++k) {
+    const ShearBandFit& b = f.shearBands[k];
     for (double v : {b.z, b.centre, b.errorCentre, b.width, b.errorWidth, b.A, b.errorA, b.B, b.errorB, b.rmsResidual})
       putNumber(out, v) << ',';
-    out << b.points << ',' << static_cast<int>(b.status) << '\n';
+    out << b.points << ',' << static_cast<int>(b.status);
+    const BandResolution& res = f.bandResolution.at(k);
+    for (double v : {res.correctedWidth, res.correctedWidthError, res.centreStrainRateRatio}) putNumber(out << ',', v);
+    out << ',' << res.status << '\n';
   }
   common::writeTextAtomically(path, out.str());
 }

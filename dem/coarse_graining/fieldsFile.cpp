@@ -37,10 +37,10 @@ std::vector<double> column(const std::vector<Mat3>& v) {
   return out;
 }
 
-template <class Get>
-std::vector<double> bandColumn(const std::vector<ShearBandFit>& fits, Get get) {
+template <class Row, class Get>
+std::vector<double> bandColumn(const std::vector<Row>& rows, Get get) {
   std::vector<double> out;
-  for (const ShearBandFit& f : fits) out.push_back(get(f));
+  for (const Row& x : rows) out.push_back(get(x));
   return out;
 }
 
@@ -112,6 +112,15 @@ void writeHdf5(const std::string& path, const std::string& shownPath, const Fiel
     }
     file.write(in(band, b::points), points);
     file.write(in(band, b::status), status);
+    const auto& res = f.bandResolution;
+    file.write(in(band, b::WCorrected), bandColumn(res, [](const BandResolution& x) { return x.correctedWidth; }));
+    file.write(in(band, b::WCorrectedError),
+               bandColumn(res, [](const BandResolution& x) { return x.correctedWidthError; }));
+    file.write(in(band, b::centreStrainRateRatio),
+               bandColumn(res, [](const BandResolution& x) { return x.centreStrainRateRatio; }));
+    std::vector<std::uint32_t> resolution;
+    for (const BandResolution& x : res) resolution.push_back(x.status);
+    file.write(in(band, b::resolution), resolution);
   }
   {
     // The mesh ParaView draws: cell corners in the r-z plane (x = r, y = z, 0).
@@ -157,6 +166,7 @@ void writeHdf5(const std::string& path, const std::string& shownPath, const Fiel
     file.setAttribute(m, a::outerRadius, config.cell.outerRadius);
     file.setFixedTextAttribute(m, a::stressSign, "compressive positive: sigma = (sum m v'v' - sum f_ij (x) l_ij) / V");
     file.setFixedTextAttribute(m, a::tensorOrder, "row-major in the local basis (r, phi, z)");
+    file.setFixedTextAttribute(m, a::averagingWarnings, a::joinLines(f.warnings));
   }
   for (const layout::DatasetUnit& u : layout::datasetUnits) {
     file.setFixedTextAttribute(in(u.group, u.name), layout::unitsAttribute, u.units);
@@ -286,6 +296,25 @@ Fields readFields(const std::string& path) {
     fit.rmsResidual = rms[k];
     f.shearBands.push_back(fit);
   }
+  // Absent from files written before issue 10 item 4: recomputed from the fits, the
+  // kernel and the grid there.
+  namespace mt = layout::metadata;
+  if (file.exists(in(layout::shearBandGroup, bd::WCorrected))) {
+    const auto wc = band(bd::WCorrected), wce = band(bd::WCorrectedError), ratio = band(bd::centreStrainRateRatio);
+    const auto code = unsigneds(file, in(layout::shearBandGroup, bd::resolution), rows);
+    for (std::size_t k = 0; k < rows; ++k)
+      f.bandResolution.push_back({wc[k], wce[k], ratio[k], static_cast<BandResolutionCode>(code[k])});
+  } else {
+    const std::string name = file.textAttribute(layout::metadataGroup, mt::kernel);
+    const std::optional<AveragingKernel> kernel = kernelFromName(name);
+    if (!kernel) throw std::runtime_error(path + ": /metadata attribute 'kernel' is '" + name + "', not a kernel");
+    CoarseGrainingParameters averaging;
+    averaging.kernel = *kernel;
+    averaging.kernelWidth = meta(mt::kernelWidth);
+    f.bandResolution = resolveShearBands(f, averaging);
+  }
+  if (file.hasAttribute(layout::metadataGroup, mt::averagingWarnings))
+    f.warnings = mt::splitLines(file.textAttribute(layout::metadataGroup, mt::averagingWarnings));
   return f;
 }
 

@@ -22,6 +22,12 @@ const char* kernelName(AveragingKernel kind) {
   return "unknown";
 }
 
+std::optional<AveragingKernel> kernelFromName(const std::string& name) {
+  for (AveragingKernel k : {AveragingKernel::centreInVolume, AveragingKernel::gauss, AveragingKernel::lucy})
+    if (name == kernelName(k)) return k;
+  return std::nullopt;
+}
+
 Kernel::Kernel(AveragingKernel kind, double width) : kind_(kind), width_(width) {
   if (kind_ != AveragingKernel::centreInVolume && !(width_ > 0.0)) {
     std::ostringstream msg;

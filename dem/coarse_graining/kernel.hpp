@@ -17,6 +17,8 @@
 // is given back to the cells inside, so mass, momentum and stress are conserved
 // exactly (field integrals equal the particle sums to round-off).
 #include <cstddef>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "dem/coarse_graining/cylindricalGrid.hpp"
@@ -57,5 +59,7 @@ class Kernel {
 };
 
 const char* kernelName(AveragingKernel kind);
+// The kernel of a name kernelName gives; std::nullopt for any other text.
+std::optional<AveragingKernel> kernelFromName(const std::string& name);
 
 }  // namespace wetgran::dem::cg

@@ -72,10 +72,13 @@ struct CoarseGrainingParameters {
   double start = 15.0;          // [s] of shear time
   double end = 20.0;            // [s] of shear time
   double interval = 0.05;       // [s] between samples
-  double radialCellSize = 4.0e-3;    // [m], about 2 d_P
-  double verticalCellSize = 4.0e-3;  // [m]
-  AveragingKernel kernel = AveragingKernel::centreInVolume;
-  double kernelWidth = 2.0e-3;  // [m]; Gauss: standard deviation, Lucy: cut-off radius
+  // Cells of d_P with a Gaussian of d_P/2 (issue 10, item 4; docs/coarse-graining.md,
+  // "Resolution of the band"): gammadot at the centre of a band of W = 6 mm 7 % low instead
+  // of 15 % on the paper's 4 mm centre-in-volume cells, and no cell phi above 0.74.
+  double radialCellSize = 2.0e-3;    // [m], d_P
+  double verticalCellSize = 2.0e-3;  // [m]
+  AveragingKernel kernel = AveragingKernel::gauss;
+  double kernelWidth = 1.0e-3;  // [m]; Gauss: standard deviation (d_P/2), Lucy: cut-off radius
   double minParticles = 5.0;    // cells seeing fewer (time-averaged) are flagged
   double minStrainRate = 1e-3;  // [1/s]; cells below are flagged quasi-static
   double wallExclusion = 4.0e-3;  // [m]; cells closer to a wall are flagged

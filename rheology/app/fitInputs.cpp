@@ -135,6 +135,11 @@ void finish(const CommonOptions& o, const Inputs& in, Report report, const nlohm
   report.inputs = in.files;
   report.selection = in.selection;
   report.outputs.push_back(jsonName);
+  // The coarse graining's own warnings about the fields fitted (an unresolved band: gammadot
+  // low and eta high inside it; phi above the densest packing) travel with its file.
+  for (const auto& run : in.cells.runs) {
+    for (const auto& w : run.averagingWarnings) report.warnings.push_back(run.file.string() + ": " + w);
+  }
   for (const auto& f : report.fits) {
     for (const auto& w : rangeWarnings(f)) report.warnings.push_back(w);
   }

@@ -39,6 +39,9 @@ struct CellTable {
     std::optional<double> particleDiameter;  // [m], /metadata attribute
     std::optional<double> particleDensity;   // [kg/m^3], /metadata attribute
     std::string version;
+    // /metadata averagingWarnings: what the averaging could not resolve (an unresolved
+    // shear band, phi above the densest packing), one per line; none in cells.csv.
+    std::vector<std::string> averagingWarnings;
   };
   std::vector<Run> runs;
 

@@ -87,6 +87,7 @@ CellTable readCellTableHdf5(const std::filesystem::path& file) {
   run.particleDiameter = readNumberAttribute(h5, m::particleDiameter);
   run.particleDensity = readNumberAttribute(h5, m::particleDensity);
   run.version = readStringAttribute(h5, m::version);
+  run.averagingWarnings = m::splitLines(readStringAttribute(h5, m::averagingWarnings));
   t.runs.push_back(run);
   return t;
 }

@@ -88,6 +88,14 @@ TEST_F(FieldsToRheology, Hdf5MetadataGivesTheGrain) {
   EXPECT_EQ(t.particleDensity(), fields_->particleDensity);
 }
 
+TEST_F(FieldsToRheology, AveragingWarningsTravelWithTheFile) {
+  cg::Fields f = *fields_;
+  f.warnings = {"the averaging does not resolve the shear band at z = 2 mm", "phi exceeds 0.74"};
+  const std::string h5 = (dir_ / "warned.h5").string();
+  cg::writeFields(h5, f, config_);
+  EXPECT_EQ(rheology::readCellTable(h5).runs.at(0).averagingWarnings, f.warnings);
+}
+
 TEST_F(FieldsToRheology, CsvCellsAgreeToTheirPrintedDigits) {
   const std::string csv = cg::csvPathFor(h5_);
   ASSERT_TRUE(std::filesystem::exists(csv)) << "writeFields wrote no " << csv;

@@ -8,6 +8,7 @@ wetgran_add_test(test_coarse_graining
     test_conservation.cpp
     test_kernelAgreement.cpp
     test_shearBand.cpp
+    test_bandResolution.cpp
     test_timeAverage.cpp
     test_fieldsFile.cpp
   LIBS wetgran_coarse_graining)

@@ -59,7 +59,49 @@ TEST_F(FieldsFile, RoundTripKeepsEveryField) {
     EXPECT_TRUE(same(g.shearBands[k].errorWidth, f.shearBands[k].errorWidth));
     EXPECT_EQ(g.shearBands[k].status, f.shearBands[k].status);
   }
+  ASSERT_EQ(g.bandResolution.size(), f.bandResolution.size());
+  for (std::size_t k = 0; k < f.bandResolution.size(); ++k) {
+    EXPECT_TRUE(same(g.bandResolution[k].correctedWidth, f.bandResolution[k].correctedWidth));
+    EXPECT_TRUE(same(g.bandResolution[k].correctedWidthError, f.bandResolution[k].correctedWidthError));
+    EXPECT_TRUE(same(g.bandResolution[k].centreStrainRateRatio, f.bandResolution[k].centreStrainRateRatio));
+    EXPECT_EQ(g.bandResolution[k].status, f.bandResolution[k].status);
+  }
+  EXPECT_EQ(g.warnings, f.warnings);
   EXPECT_EQ(readFieldsConfigText(path), config.sourceText);
+}
+
+TEST_F(FieldsFile, AveragingWarningsAreKeptLineByLine) {
+  const RunConfig config = test::smallConfig();
+  Fields f = someFields(config);
+  f.warnings = {"first: the band", "second: phi"};
+  const std::string path = (dir_ / "fields.h5").string();
+  writeFields(path, f, config);
+  EXPECT_EQ(readFields(path).warnings, f.warnings);
+  f.warnings.clear();  // none: an empty attribute, read back as no line
+  writeFields(path, f, config);
+  EXPECT_TRUE(readFields(path).warnings.empty());
+}
+
+TEST_F(FieldsFile, FilesWithoutTheBandResolutionGetItFromTheirFits) {
+  // Written before issue 10 item 4: no /shearBand/WCorrected...; readFields recomputes
+  // them from W, the kernel and the cells in the file.
+  const RunConfig config = test::smallConfig();
+  const Fields f = someFields(config);
+  const std::string path = (dir_ / "fields.h5").string();
+  writeFields(path, f, config);
+  {
+    const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(file, 0);
+    for (const char* name : {"WCorrected", "WCorrectedError", "centreStrainRateRatio", "resolution"})
+      ASSERT_GE(H5Ldelete(file, (std::string("/shearBand/") + name).c_str(), H5P_DEFAULT), 0) << name;
+    H5Fclose(file);
+  }
+  const Fields g = readFields(path);
+  ASSERT_EQ(g.bandResolution.size(), f.bandResolution.size());
+  for (std::size_t k = 0; k < f.bandResolution.size(); ++k) {
+    EXPECT_TRUE(same(g.bandResolution[k].correctedWidth, f.bandResolution[k].correctedWidth)) << k;
+    EXPECT_EQ(g.bandResolution[k].status, f.bandResolution[k].status) << k;
+  }
 }
 
 TEST_F(FieldsFile, CompanionsFollowTheContract) {
@@ -81,9 +123,14 @@ TEST_F(FieldsFile, CompanionsFollowTheContract) {
   std::ifstream bands(shearBandsCsvPathFor(path));
   ASSERT_TRUE(bands);
   std::getline(bands, line);
-  EXPECT_EQ(line, "z,Rc,RcError,W,WError,A,AError,B,BError,rmsResidual,points,status");
+  EXPECT_EQ(line,
+            "z,Rc,RcError,W,WError,A,AError,B,BError,rmsResidual,points,status,"
+            "WCorrected,WCorrectedError,centreStrainRateRatio,resolution");
   rows = 0;
-  while (std::getline(bands, line)) ++rows;
+  while (std::getline(bands, line)) {
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 15) << line;
+    ++rows;
+  }
   EXPECT_EQ(rows, f.grid.verticalCount());
   std::ifstream xdmf(xdmfPathFor(path));
   ASSERT_TRUE(xdmf);

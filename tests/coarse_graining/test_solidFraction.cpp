@@ -1,8 +1,10 @@
 // Eq. 13 on known packings.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
+#include "dem/coarse_graining/averagingWarnings.hpp"
 #include "dem/coarse_graining/timeAverage.hpp"
 #include "tests/coarse_graining/constructedParticles.hpp"
 
@@ -79,6 +81,34 @@ TEST(SolidFraction, SimpleCubicLatticeGivesPiOverSix) {
     volume += g.volume[c];
   }
   EXPECT_NEAR(solid / volume, expected, 0.01 * expected);
+}
+
+TEST(SolidFraction, CentreInVolumeAboveTheDensestPackingIsSaidAndGaussSmoothsItAway) {
+  // Issue 10, item 3: a simple cubic lattice of 2 mm spheres (phi = pi/6 = 0.52) on cells
+  // of 3 x 2.5 mm. Whole particles counted in the cell of their centre give cells that hold
+  // two planes of centres phi ~ 0.52 x 2 / 1.25 = 0.84 > 0.74: counting noise, no packing.
+  RunConfig config = test::smallConfig();
+  config.averaging.radialCellSize = 3e-3;
+  config.averaging.verticalCellSize = 2.5e-3;
+  const double a = 2e-3;
+  const Snapshot lattice = cubicLattice(config, a, 0.5 * a, 0.016);
+  TimeAverage civ(config);
+  civ.add(lattice);
+  const Fields g = civ.evaluate();
+  EXPECT_GT(*std::max_element(g.phi.begin(), g.phi.end()), 0.8);
+  ASSERT_EQ(g.warnings.size(), 1u);
+  EXPECT_NE(g.warnings[0].find("phi exceeds 0.74"), std::string::npos) << g.warnings[0];
+  EXPECT_NE(g.warnings[0].find("counting noise"), std::string::npos) << g.warnings[0];
+  EXPECT_NE(g.warnings[0].find("kernel = \"gauss\""), std::string::npos) << g.warnings[0];
+
+  // The Gaussian of w = d_P/2 spreads each particle over about its own size: below the bound.
+  config.averaging.kernel = AveragingKernel::gauss;
+  config.averaging.kernelWidth = 0.5 * a;
+  TimeAverage gauss(config);
+  gauss.add(lattice);
+  const Fields f = gauss.evaluate();
+  EXPECT_LT(*std::max_element(f.phi.begin(), f.phi.end()), densestPacking);
+  EXPECT_TRUE(f.warnings.empty());
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include "tests/dem/test_io_folder.hpp"
 #include "dem/app/coarseGrainCommand.hpp"
 #include "dem/app/runDriver.hpp"
+#include "dem/coarse_graining/fieldsFile.hpp"
 #include "dem/config/configReader.hpp"
 
 namespace fs = std::filesystem;
@@ -72,6 +73,32 @@ TEST(CoarseGrainCommand, OfflineFromSnapshotsEqualsOnline) {
       run.string(), app::CoarseGrainOptions{"", (root / "offline" / "fields.h5").string()}, out);
   EXPECT_EQ(samples, 3u);  // 0.01, 0.02, 0.03 s
   EXPECT_EQ(slurp(root / "offline" / "cells.csv"), online);
+  fs::remove_all(root);
+}
+
+TEST(CoarseGrainCommand, WarningsOfTheAveragingAreSaidInTheLogAndTheOutput) {
+  // Issue 10, items 3-4: centre-in-volume cells of one diameter count whole particles
+  // (phi above 0.74) and cannot resolve the young band; the run log, the coarse-grain
+  // command and /metadata of fields.h5 all say it, in the same words.
+  std::string text = averagedRun;
+  const std::string cells = "radial_cell_size_mm = 4\nvertical_cell_size_mm = 4";
+  text.replace(text.find(cells), cells.size(),
+               "radial_cell_size_mm = 2\nvertical_cell_size_mm = 2\nkernel = \"centre_in_volume\"");
+  const fs::path root = freshFolder("coarse_grain_warnings");
+  const fs::path run = root / "run";
+  std::ostringstream log;
+  app::DriverOptions quiet;
+  quiet.out = &log;
+  ASSERT_EQ(app::startRun(configFromText(text, "cg_test.toml"), run.string(), quiet), app::RunOutcome::finished);
+  const std::vector<std::string> warnings = cg::readFields((run / "fields.h5").string()).warnings;
+  ASSERT_FALSE(warnings.empty()) << log.str();
+  std::ostringstream out;
+  app::coarseGrainRun(run.string(), app::CoarseGrainOptions{"", (root / "again.h5").string()}, out);
+  for (const std::string& w : warnings) {
+    EXPECT_NE(log.str().find("warning: fields: " + w), std::string::npos) << log.str();
+    EXPECT_NE(slurp(run / "run.log").find("warning: fields: " + w), std::string::npos);
+    EXPECT_NE(out.str().find("warning: fields: " + w), std::string::npos) << out.str();
+  }
   fs::remove_all(root);
 }
 

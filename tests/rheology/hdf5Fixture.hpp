@@ -1,7 +1,7 @@
 #pragma once
 // Writes a CellTable as fields.h5 (docs/file-formats.md layout, names from
 // common/fieldsLayout.hpp) for the reader tests, with hooks to break it: a column left
-// out, one of a different length.
+// out, one of a different length. The first run's averagingWarnings go to /metadata.
 #include <filesystem>
 #include <string>
 
@@ -37,6 +37,9 @@ inline void writeCellTableHdf5(const std::filesystem::path& file, const CellTabl
     h5.setAttribute(meta, layout::metadata::particleDiameter, *t.runs.at(0).particleDiameter);
     h5.setAttribute(meta, layout::metadata::particleDensity, *t.runs.at(0).particleDensity);
     h5.setAttribute(meta, layout::metadata::version, std::string("test-fixture"));
+    const auto& warnings = t.runs.at(0).averagingWarnings;
+    if (!warnings.empty())
+      h5.setFixedTextAttribute(meta, layout::metadata::averagingWarnings, layout::metadata::joinLines(warnings));
   }
   h5.close();
 }

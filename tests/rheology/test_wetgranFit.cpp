@@ -73,6 +73,31 @@ TEST(WetgranFit, SeveralRunsAndAnUnphysicalCohesion) {
   EXPECT_NE(report.find("--fix-cohesion 0"), std::string::npos);
 }
 
+TEST(WetgranFit, WarningsOfTheAveragingAreRepeated) {
+  // Issue 10, item 4: fields whose band the grid did not resolve (gammadot low, eta high in
+  // it) or whose phi exceeds 0.74 say so in /metadata; the fit repeats it, naming the file.
+  TempFolder dir;
+  fixtures::MuILaw law;
+  law.mu2 = law.muS;
+  CellTable warned = fixtures::muICells(law, 100, 0.01, 77);
+  warned.runs.at(0).averagingWarnings = {"the averaging does not resolve the shear band at z = 1 mm",
+                                         "phi exceeds 0.74"};
+  const auto file = dir.path() / "f.h5";
+  fixtures::writeCellTableHdf5(file, warned);
+  const CommandRun r = wetgranFit("friction " + file.string() + " -o " + (dir.path() / "fr").string(), dir.path() / "log");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("wetgran-fit: warning: " + file.string() + ": the averaging does not resolve the shear band"),
+            std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("wetgran-fit: warning: " + file.string() + ": phi exceeds 0.74"), std::string::npos) << r.output;
+  const std::string report = slurp(dir.path() / "fr" / "report.md");
+  EXPECT_NE(report.find("- " + file.string() + ": the averaging does not resolve"), std::string::npos) << report;
+  // Without the attribute (files before it, and clean fields): no such warning.
+  fixtures::writeCellTableHdf5(file, fixtures::muICells(law, 100, 0.01, 77));
+  const CommandRun clean = wetgranFit("friction " + file.string() + " -o " + (dir.path() / "fr").string(), dir.path() / "log");
+  ASSERT_EQ(clean.status, 0) << clean.output;
+  EXPECT_EQ(clean.output.find("does not resolve"), std::string::npos) << clean.output;
+}
+
 TEST(WetgranFit, FrictionAndTable) {
   TempFolder dir;
   fixtures::MuILaw law;
