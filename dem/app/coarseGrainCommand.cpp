@@ -62,6 +62,7 @@ std::size_t coarseGrainRun(const std::string& runFolder, const CoarseGrainOption
       << " snapshots -> " << h5 << ", " << cg::xdmfPathFor(h5) << ", " << cg::csvPathFor(h5) << ", "
       << cg::shearBandsCsvPathFor(h5) << "\n"
       << cg::verdictLine(fields.verdict) << std::endl;
+  for (const std::string& w : fields.warnings) out << "warning: fields: " << w << std::endl;
   return average.sampleCount();
 }
 

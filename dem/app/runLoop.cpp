@@ -265,6 +265,8 @@ std::string RunLoop::writeAverage() {
       " samples), " + cg::xdmfPathFor(folder_.fields().string()) + ", " +
       cg::csvPathFor(folder_.fields().string()));
   say(cg::verdictLine(fields.verdict));
+  // What the averaging cannot resolve is said, not hidden (also in /metadata averagingWarnings).
+  for (const std::string& w : fields.warnings) say("warning: fields: " + w);
   return cg::verdictSummary(fields.verdict);
 }
 

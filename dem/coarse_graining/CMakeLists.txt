@@ -9,7 +9,9 @@ add_library(wetgran_coarse_graining STATIC
   strainRate.cpp
   shearBand.cpp
   shearBandVerdict.cpp
+  bandResolution.cpp
   fields.cpp
+  averagingWarnings.cpp
   blockAverage.cpp
   blockErrors.cpp
   timeAverage.cpp

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "dem/coarse_graining/averagingWarnings.hpp"
 #include "dem/coarse_graining/strainRate.hpp"
 
 namespace wetgran::dem::cg {
@@ -102,11 +103,22 @@ Fields deriveCellFields(const CellSums& sums, std::size_t samples, const Cylindr
 
 Fields deriveFields(const CellSums& sums, std::size_t samples, const CylindricalGrid& grid,
                     const RunConfig& config, FieldErrors errors) {
+  const CoarseGrainingParameters& avg = config.averaging;
   Fields f = deriveCellFields(sums, samples, grid, config);
   f.errors = std::move(errors);
-  f.shearBands = fitShearBands(f, config.averaging.minParticles, config.cell.innerRadius, config.cell.outerRadius);
+  f.shearBands = fitShearBands(f, avg.minParticles, config.cell.innerRadius, config.cell.outerRadius);
   f.verdict = judgeShearBand(f, config);
+  f.bandResolution = resolveShearBands(f, avg);
+  f.warnings = averagingWarnings(f, avg);
   return f;
+}
+
+std::vector<BandResolution> resolveShearBands(const Fields& f, const CoarseGrainingParameters& avg) {
+  const double h = f.grid.radialSize();
+  const double variance = averagingVariance(avg.kernel, avg.kernelWidth, h);
+  std::vector<BandResolution> out;
+  for (const ShearBandFit& fit : f.shearBands) out.push_back(bandResolution(fit, variance, h));
+  return out;
 }
 
 std::vector<ShearBandFit> fitShearBands(const Fields& f, double minParticles, double rInner, double rOuter) {

@@ -1,11 +1,14 @@
 #pragma once
 // The coarse-grained fields of one run (paper 4.1): the (r, z) grid, Eq. 13-15 per cell,
 // the derived fields of Eq. 16-20 and mu = |tau|/p, quality flags, and the shear-band
-// fits of Eq. 21 per height. Written by fieldsFile (layout in docs/file-formats.md).
+// fits of Eq. 21 per height with how well the grid resolves them, and the warnings of
+// what the averaging cannot resolve. Written by fieldsFile (layout in docs/file-formats.md).
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "common/fieldsLayout.hpp"
+#include "dem/coarse_graining/bandResolution.hpp"
 #include "dem/coarse_graining/blockErrors.hpp"
 #include "dem/coarse_graining/cellSums.hpp"
 #include "dem/coarse_graining/cylindricalBasis.hpp"
@@ -53,6 +56,8 @@ struct Fields {
 
   std::vector<ShearBandFit> shearBands;  // one per row of cells, bottom to top
   ShearBandVerdict verdict;              // band or failed experiment (shearBandVerdict.hpp)
+  std::vector<BandResolution> bandResolution;  // one per row: blur-corrected W, resolved or not
+  std::vector<std::string> warnings;           // what the averaging cannot resolve (averagingWarnings)
 
   explicit Fields(const CylindricalGrid& g);
 };
@@ -60,8 +65,9 @@ struct Fields {
 // Eq. 13-20 and flags from sums over `samples` snapshots (no shear bands).
 Fields deriveCellFields(const CellSums& sums, std::size_t samples, const CylindricalGrid& grid,
                         const RunConfig& config);
-// The same, the shear bands of Eq. 21 (weighted by `errors` where given) and their
-// verdict (shearBandVerdict.hpp).
+// The same, the shear bands of Eq. 21 (weighted by `errors` where given), their
+// verdict (shearBandVerdict.hpp), how well they are resolved (bandResolution.hpp) and
+// the averaging warnings (averagingWarnings.hpp).
 Fields deriveFields(const CellSums& sums, std::size_t samples, const CylindricalGrid& grid,
                     const RunConfig& config, FieldErrors errors = {});
 
@@ -72,5 +78,8 @@ double shearStressMagnitude(const Mat3& sigma);
 // omega weighted by its error (fields.errors.omega) where every cell of the row has one.
 std::vector<ShearBandFit> fitShearBands(const Fields& fields, double minParticles, double rInner,
                                         double rOuter);
+
+// How well the radial cells and the kernel of `averaging` resolve each fit (bandResolution.hpp).
+std::vector<BandResolution> resolveShearBands(const Fields& fields, const CoarseGrainingParameters& averaging);
 
 }  // namespace wetgran::dem::cg

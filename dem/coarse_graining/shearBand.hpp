@@ -9,6 +9,7 @@
 // standard errors are sqrt(diag(J^T W J)^-1) times the Birge ratio sqrt(chi^2 / (n - 4))
 // where that exceeds one (scatter beyond the error bars, e.g. from the cells' spatial
 // correlation, widens them; it never narrows them).
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -32,6 +33,15 @@ struct ShearBandFit {
   double rmsResidual = 0.0;  // of omega/Omega (unweighted)
   bool weighted = false;     // fitted with the cells' errors
 };
+
+// A converged fit whose profile changes by less than a tenth of Omega across the band
+// (2 |B| < 0.1; the paper has B ~ 0.5) holds no band (a packing at rest or turning as a
+// block fits B ~ 1e-14 with any W and R_c). Both the band's resolution (bandResolution:
+// noBandFitted) and the shear-band verdict (shearBandVerdict: a failed row) use this.
+inline constexpr double minBandAmplitude = 0.05;
+inline bool showsBand(const ShearBandFit& fit) {
+  return fit.status == ShearBandStatus::converged && std::abs(fit.B) >= minBandAmplitude;
+}
 
 // Fits one profile: radii r [m] and omega/Omega at them. rInner, rOuter bound the gap.
 // omegaRatioError: the standard errors of omega/Omega; the fit is weighted if it has one

@@ -66,7 +66,7 @@ ShearBandVerdict judgeShearBand(const Fields& f, const RunConfig& config) {
   const ShearBandFit* lowest = nullptr;   // lowest and highest rows with a band in the gap
   const ShearBandFit* highest = nullptr;
   const ShearBandFit* firstOutside = nullptr;
-  std::size_t notConverged = 0, tooWide = 0;
+  std::size_t notConverged = 0, tooWide = 0, flat = 0;
   for (const ShearBandFit& row : f.shearBands) {
     if (row.status == ShearBandStatus::tooFewPoints) continue;
     ++v.fittedRows;
@@ -77,6 +77,8 @@ ShearBandVerdict judgeShearBand(const Fields& f, const RunConfig& config) {
       if (!firstOutside) firstOutside = &row;
     } else if (row.width > ro - ri) {
       ++tooWide;
+    } else if (!showsBand(row)) {
+      ++flat;  // converged on a flat profile: no band (the resolution code says noBandFitted too)
     } else {
       if (!lowest) lowest = &row;
       highest = &row;
@@ -116,7 +118,9 @@ ShearBandVerdict judgeShearBand(const Fields& f, const RunConfig& config) {
     failures.push_back("band fits failed in " + std::to_string(v.failedRows) + " of " + of + " (" +
                        std::to_string(notConverged) + " not converged, " + std::to_string(v.outsideRows) +
                        " with R_c outside (" + mm(ri) + ", " + mm(ro) + "), " + std::to_string(tooWide) +
-                       " wider than the gap)");
+                       " wider than the gap" +
+                       (flat > 0 ? ", " + std::to_string(flat) + " flat, |B| < " + ratio(minBandAmplitude) : "") +
+                       ")");
   }
   if (!failures.empty()) {
     v.sentence = join(failures);

@@ -12,7 +12,9 @@
 //    does not hold the material near the split;
 //  - leavesGap: more than half of the fitted rows put R_c outside (r_i, r_o);
 //  - fitsFailed: more than half of the fitted rows failed: not converged, R_c outside
-//    (r_i, r_o), or W wider than the gap r_o - r_i (a band wider than the cell is none).
+//    (r_i, r_o), W wider than the gap r_o - r_i (a band wider than the cell is none), or
+//    a flat profile, |B| < minBandAmplitude (shearBand.hpp, showsBand; the same rows the
+//    band's resolution code calls noBandFitted).
 // A row is fitted when it holds enough cells (status != tooFewPoints: the rows above the
 // free surface are not counted). Else band; notAssessed where Omega = 0 or nothing was
 // measured.

@@ -159,6 +159,11 @@ void finish(const CommonOptions& o, const Inputs& in, Report report, const nlohm
   // flowRule is still written (with the warning in its header), so that the user sees
   // the numbers.
   report.warnings.insert(report.warnings.begin(), in.warnings.begin(), in.warnings.end());
+  // The coarse graining's own warnings about the fields fitted (an unresolved band: gammadot
+  // low and eta high inside it; phi above the densest packing) travel with its file.
+  for (const auto& run : in.cells.runs) {
+    for (const auto& w : run.averagingWarnings) report.warnings.push_back(run.file.string() + ": " + w);
+  }
   for (const auto& f : report.fits) {
     for (const auto& w : flowRuleWarnings(f)) report.warnings.push_back(w);
   }

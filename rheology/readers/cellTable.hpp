@@ -48,6 +48,9 @@ struct CellTable {
     // (verdictFile); empty where none is recorded (files written before it).
     std::string verdict, verdictText;
     std::filesystem::path verdictFile;
+    // /metadata averagingWarnings: what the averaging could not resolve (an unresolved
+    // shear band, phi above the densest packing), one per line; none in cells.csv.
+    std::vector<std::string> averagingWarnings;
   };
   std::vector<Run> runs;
 

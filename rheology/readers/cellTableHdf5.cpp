@@ -115,6 +115,7 @@ CellTable readCellTableHdf5(const std::filesystem::path& file) {
   run.particleDensity = readNumberAttribute(h5, m::particleDensity);
   run.version = readStringAttribute(h5, m::version);
   readVerdict(h5, run);
+  run.averagingWarnings = m::splitLines(readStringAttribute(h5, m::averagingWarnings));
   t.runs.push_back(run);
   return t;
 }

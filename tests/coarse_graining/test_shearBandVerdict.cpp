@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <functional>
 
+#include "dem/coarse_graining/bandResolution.hpp"
 #include "dem/coarse_graining/fieldsFile.hpp"
 #include "dem/coarse_graining/shearBandVerdict.hpp"
 #include "dem/coarse_graining/timeAverage.hpp"
@@ -128,6 +129,7 @@ ShearBandFit row(double z, ShearBandStatus status, double centre, double width =
   fit.status = status;
   fit.centre = centre;
   fit.width = width;
+  fit.A = fit.B = 0.5;  // a band's profile (paper: A ~ B ~ 0.5); a flat one is no band
   return fit;
 }
 
@@ -167,6 +169,24 @@ TEST(ShearBandVerdict, MostRowsFailedIsAFailureHalfIsNot) {
   EXPECT_EQ(half.code, code::band) << half.sentence;
   EXPECT_EQ(half.sentence, "band: R_c = 40 mm at z = 2 mm to 38 mm at z = 6 mm; fits failed in 2 of 4 rows; the "
                            "static bottom not measured (no usable cell over it)");
+}
+
+// A converged fit of a flat profile (|B| < 0.05) is no band: the verdict counts it as a
+// failed row, as the band's resolution code calls it noBandFitted.
+TEST(ShearBandVerdict, FlatRowsAreNoBandForTheVerdictAndTheResolution) {
+  const RunConfig config = cellConfig();
+  using S = ShearBandStatus;
+  std::vector<ShearBandFit> rows{row(0.002, S::converged, 0.040), row(0.006, S::converged, 0.030),
+                                 row(0.010, S::converged, 0.050)};
+  rows[1].B = rows[2].B = 1e-14;
+  const ShearBandVerdict v = judgeShearBand(withRows(config, rows), config);
+  EXPECT_EQ(v.code, code::fitsFailed) << v.sentence;
+  EXPECT_EQ(v.sentence, "band fits failed in 2 of 3 rows (0 not converged, 0 with R_c outside (20 mm, 60 mm), "
+                        "0 wider than the gap, 2 flat, |B| < 0.05)");
+  for (const ShearBandFit& r : rows) {
+    EXPECT_EQ(showsBand(r), r.B == 0.5);
+    EXPECT_EQ(bandResolution(r, 0.0, 0.002).status == noBandFitted, !showsBand(r));
+  }
 }
 
 TEST(ShearBandVerdict, NoRotationOrNoMaterialIsNotAssessed) {

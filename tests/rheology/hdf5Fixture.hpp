@@ -1,7 +1,8 @@
 #pragma once
 // Writes a CellTable as fields.h5 (docs/file-formats.md layout, names from
 // common/fieldsLayout.hpp) for the reader tests, with hooks to break it: a column left
-// out, one of a different length; with a shear-band verdict or without.
+// out, one of a different length; with a shear-band verdict or without. The first run's
+// averagingWarnings go to /metadata.
 #include <filesystem>
 #include <string>
 
@@ -43,6 +44,9 @@ inline void writeCellTableHdf5(const std::filesystem::path& file, const CellTabl
       h5.setFixedTextAttribute(meta, layout::metadata::shearBandVerdict, verdict);
       h5.setFixedTextAttribute(meta, layout::metadata::shearBandVerdictText, verdictText);
     }
+    const auto& warnings = t.runs.at(0).averagingWarnings;
+    if (!warnings.empty())
+      h5.setFixedTextAttribute(meta, layout::metadata::averagingWarnings, layout::metadata::joinLines(warnings));
   }
   h5.close();
 }
