@@ -37,6 +37,14 @@ inline constexpr char volume[] = "volume", omega[] = "omega";
 inline constexpr char u[] = "u";  // n x 3
 inline constexpr char sigma[] = "sigma", sigmaKinetic[] = "sigmaKinetic",
                       sigmaCapillary[] = "sigmaCapillary";  // n x 9, row-major
+// Contacts and liquid bridges per free particle (from each sample's contact records) and
+// the bridge events per unit volume and time, and per unit volume and strain (counted by
+// the engine between samples; NaN where not counted, metadata::bridgeEvents says why).
+inline constexpr char coordinationNumber[] = "coordinationNumber", bridgesPerParticle[] = "bridgesPerParticle",
+                      gapBridgeFraction[] = "gapBridgeFraction", bridgeFormationRate[] = "bridgeFormationRate",
+                      bridgeRuptureRate[] = "bridgeRuptureRate",
+                      bridgeFormationsPerStrain[] = "bridgeFormationsPerStrain",
+                      bridgeRupturesPerStrain[] = "bridgeRupturesPerStrain";
 }  // namespace cell
 
 // The flat table the fitting layer reads: these /cells datasets, and cells.csv's
@@ -90,6 +98,8 @@ inline constexpr char config[] = "config", configFile[] = "configFile", version[
 // simulated time at which the shear began (timeStart, timeEnd are simulated times; the
 // shear time of a sample is t - shearStartTime; version 1 stored shear times there).
 inline constexpr char name[] = "name", runId[] = "runId", shearStartTime[] = "shearStartTime";
+// Whether the bridge-event datasets hold numbers: "counted ..." or why they are NaN (text).
+inline constexpr char bridgeEvents[] = "bridgeEvents";
 }  // namespace metadata
 
 // Every dataset carries a text attribute `units` (version 2): an SI unit, "1" for a
@@ -100,7 +110,7 @@ struct DatasetUnit {
   const char* name;
   const char* units;
 };
-inline constexpr std::array<DatasetUnit, 33> datasetUnits{{
+inline constexpr std::array<DatasetUnit, 40> datasetUnits{{
     {cellsGroup, cell::r, "m"},          {cellsGroup, cell::z, "m"},
     {cellsGroup, cell::phi, "1"},        {cellsGroup, cell::gammadot, "1/s"},
     {cellsGroup, cell::tau, "Pa"},       {cellsGroup, cell::p, "Pa"},
@@ -118,6 +128,39 @@ inline constexpr std::array<DatasetUnit, 33> datasetUnits{{
     {shearBandGroup, band::BError, "1"}, {shearBandGroup, band::rmsResidual, "1"},
     {shearBandGroup, band::points, "1"}, {shearBandGroup, band::status, "-"},
     {xdmfGroup, xdmf::nodes, "m"},       {xdmfGroup, xdmf::quads, "-"},
+    {cellsGroup, cell::coordinationNumber, "1"}, {cellsGroup, cell::bridgesPerParticle, "1"},
+    {cellsGroup, cell::gapBridgeFraction, "1"},  {cellsGroup, cell::bridgeFormationRate, "1/(m^3 s)"},
+    {cellsGroup, cell::bridgeRuptureRate, "1/(m^3 s)"},
+    {cellsGroup, cell::bridgeFormationsPerStrain, "1/m^3"},
+    {cellsGroup, cell::bridgeRupturesPerStrain, "1/m^3"},
+}};
+
+// A text attribute `description` on the datasets of contacts and bridges, which say in a
+// sentence what is counted (docs/coarse-graining.md, "Contacts and liquid bridges").
+inline constexpr char descriptionAttribute[] = "description";
+struct DatasetDescription {
+  const char* group;
+  const char* name;
+  const char* description;
+};
+inline constexpr std::array<DatasetDescription, 7> datasetDescriptions{{
+    {cellsGroup, cell::coordinationNumber,
+     "coordination number n_c: touching contacts (overlap > 0, with free or wall particles) per free particle, "
+     "time-averaged with the weights of count"},
+    {cellsGroup, cell::bridgesPerParticle,
+     "liquid bridges per free particle (Eq. 12: touching, or across a gap s <= s_crit since their last contact), "
+     "the paper's n_c,i; time-averaged with the weights of count"},
+    {cellsGroup, cell::gapBridgeFraction,
+     "fraction of the free particles' interacting pairs (touching, or bridged across a gap) that are bridges "
+     "across a gap"},
+    {cellsGroup, cell::bridgeFormationRate,
+     "liquid bridges formed (at contact, Eq. 12) per unit volume and time, at the midpoint of the pair, between "
+     "the first and the last sample"},
+    {cellsGroup, cell::bridgeRuptureRate,
+     "liquid bridges ruptured (gap beyond s_crit, Eq. 12) per unit volume and time, at the midpoint of the pair, "
+     "between the first and the last sample"},
+    {cellsGroup, cell::bridgeFormationsPerStrain, "bridgeFormationRate / gammadot: formed per unit volume and strain"},
+    {cellsGroup, cell::bridgeRupturesPerStrain, "bridgeRuptureRate / gammadot: ruptured per unit volume and strain"},
 }};
 
 // The companions beside a fields file, named after it so that two fields files in one

@@ -56,10 +56,13 @@ std::size_t coarseGrainRun(const std::string& runFolder, const CoarseGrainOption
                              std::to_string(config.averaging.end) + " (" + configPath + ")");
   }
   const std::string h5 = options.outPath.empty() ? folder.fields().string() : options.outPath;
-  cg::writeFields(h5, average.evaluate(), config);
+  const cg::Fields fields = average.evaluate();
+  cg::writeFields(h5, fields, config);
   out << "coarse-grained " << average.sampleCount() << " of " << files.size()
       << " snapshots -> " << h5 << ", " << cg::xdmfPathFor(h5) << ", " << cg::csvPathFor(h5) << ", "
       << cg::shearBandsCsvPathFor(h5) << std::endl;
+  // The event densities need the events between the snapshots, which only the files say.
+  out << "liquid-bridge events: " << fields.bridgeEvents << std::endl;
   return average.sampleCount();
 }
 

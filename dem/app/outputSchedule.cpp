@@ -57,6 +57,10 @@ std::int64_t OutputSchedule::nextAfter(std::int64_t k) const {
   return std::min(next, std::max(k + 1, final_));
 }
 
+bool OutputSchedule::snapshotAfter(std::int64_t k) const {
+  return std::min(snapshots_.nextAfter(k), samples_.nextAfter(k)) <= final_;
+}
+
 std::int64_t OutputSchedule::stepOf(double shearTime) const { return std::llround(shearTime / dt_); }
 
 std::vector<std::int64_t> OutputSchedule::sampleStepsUpTo(std::int64_t upTo) const {

@@ -28,6 +28,9 @@ class OutputSchedule {
   // The first k' > k at which something is due (at most finalStep()).
   std::int64_t nextAfter(std::int64_t k) const;
   std::int64_t finalStep() const { return final_; }
+  // Whether a raw snapshot is due at some shear step after k (the bridge events recorded
+  // for the next one would otherwise be kept for nothing).
+  bool snapshotAfter(std::int64_t k) const;
   std::int64_t stepOf(double shearTime) const;
   // The shear steps k <= upTo of the on-line average's samples (none unless
   // averaging.online): the snapshots a resume must find to rebuild the average.

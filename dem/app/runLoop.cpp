@@ -203,6 +203,10 @@ void RunLoop::emitShearEvents(std::int64_t k) {
   if (!due.any()) return;
   Snapshot snap = sim_->snapshot();
   if (due.snapshot) {
+    // The bridge events since the previous snapshot file go into this one (the first
+    // file starts the count), so that a resume or an off-line coarse-grain sees them.
+    snap.bridgeEvents = sim_->takeBridgeEvents();
+    if (!schedule_.snapshotAfter(k)) sim_->stopBridgeEvents();
     fs::create_directories(folder_.snapshots());
     writeSnapshot(folder_.snapshot(sim_->step()).string(), snap, config_);
     if (average_) average_->add(snap);
@@ -237,10 +241,12 @@ void RunLoop::writeAverage() {
     say("on-line averaging took no samples (check [averaging] start_s, end_s, interval_s)");
     return;
   }
-  cg::writeFields(folder_.fields().string(), average_->evaluate(), config_);
+  const cg::Fields fields = average_->evaluate();
+  cg::writeFields(folder_.fields().string(), fields, config_);
   say("fields: " + folder_.fields().string() + " (" + std::to_string(average_->sampleCount()) +
       " samples), " + cg::xdmfPathFor(folder_.fields().string()) + ", " +
       cg::csvPathFor(folder_.fields().string()));
+  say("liquid-bridge events: " + fields.bridgeEvents);
 }
 
 }  // namespace wetgran::dem::app

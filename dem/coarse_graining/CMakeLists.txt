@@ -5,6 +5,7 @@ add_library(wetgran_coarse_graining STATIC
   cylindricalGrid.cpp
   kernel.cpp
   cellSums.cpp
+  bridgeEventCount.cpp
   strainRate.cpp
   shearBand.cpp
   fields.cpp

@@ -113,7 +113,10 @@ CellSums::CellSums(std::size_t cells)
       angularMomentum(cells, 0.0),
       velocityFlux(cells, Mat3::Zero()),
       contactMoment(cells, Mat3::Zero()),
-      capillaryMoment(cells, Mat3::Zero()) {}
+      capillaryMoment(cells, Mat3::Zero()),
+      touching(cells, 0.0),
+      bridges(cells, 0.0),
+      gapBridges(cells, 0.0) {}
 
 void CellSums::add(const CellSums& o) {
   if (o.size() != size()) throw std::invalid_argument("coarse graining: adding sums of different grids");
@@ -126,6 +129,9 @@ void CellSums::add(const CellSums& o) {
     velocityFlux[c] += o.velocityFlux[c];
     contactMoment[c] += o.contactMoment[c];
     capillaryMoment[c] += o.capillaryMoment[c];
+    touching[c] += o.touching[c];
+    bridges[c] += o.bridges[c];
+    gapBridges[c] += o.gapBridges[c];
   }
 }
 
@@ -140,7 +146,20 @@ void depositSnapshot(const Snapshot& s, const CylindricalGrid& grid, const Kerne
   if (sums.size() != grid.size()) throw std::invalid_argument("coarse graining: sums do not match the grid");
   std::vector<CellWeight> w;
   w.reserve(64);
-  for (std::size_t i = 0; i < s.size(); ++i) {
+  // Per particle: touching contacts (n_c), liquid bridges, bridges across a gap. A pair
+  // with a wall particle counts for the free particle (the wall is its neighbour too).
+  const std::size_t n = s.size();
+  std::vector<double> touching(n, 0.0), bridges(n, 0.0), gapBridges(n, 0.0);
+  for (const ContactRecord& k : s.contacts) {
+    const double touches = k.overlap > 0.0 ? 1.0 : 0.0;
+    const double bridge = k.bridge ? 1.0 : 0.0, gap = k.bridge && !(k.overlap > 0.0) ? 1.0 : 0.0;
+    for (const std::uint32_t i : {k.i, k.j}) {
+      touching[i] += touches;
+      bridges[i] += bridge;
+      gapBridges[i] += gap;
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
     if (s.mobility[i] != Mobility::free) continue;
     const Vec3& x = s.position[i];
     const double r = radialCoordinate(x);
@@ -158,6 +177,9 @@ void depositSnapshot(const Snapshot& s, const CylindricalGrid& grid, const Kerne
       sums.momentum[cw.cell] += cw.weight * m * v;
       sums.angularMomentum[cw.cell] += cw.weight * m * omega;
       sums.velocityFlux[cw.cell] += cw.weight * flux;
+      sums.touching[cw.cell] += cw.weight * touching[i];
+      sums.bridges[cw.cell] += cw.weight * bridges[i];
+      sums.gapBridges[cw.cell] += cw.weight * gapBridges[i];
     }
   }
   for (const ContactRecord& k : s.contacts) {

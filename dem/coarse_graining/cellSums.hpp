@@ -28,13 +28,20 @@ struct CellSums {
   std::vector<Mat3> velocityFlux;    // sum m_i v_i (x) v_i w (kinetic part of Eq. 15)
   std::vector<Mat3> contactMoment;   // sum over contact halves of -f (x) l w (Eq. 15)
   std::vector<Mat3> capillaryMoment; // the same for the capillary part of f alone
+  // Per free particle, weighted like `count` (the same kernel weights): its touching
+  // contacts (overlap > 0, with free or wall particles), its liquid bridges (Eq. 12:
+  // touching or across a gap), and those of its bridges that span a gap (overlap <= 0).
+  std::vector<double> touching;
+  std::vector<double> bridges;
+  std::vector<double> gapBridges;
 
   explicit CellSums(std::size_t cells = 0);
   std::size_t size() const { return count.size(); }
   void add(const CellSums& other);
 };
 
-// Adds one snapshot to `sums`. Contacts: with centreInVolume each half of a contact goes
+// Adds one snapshot to `sums`. Particles: each free particle with its weight, and with its
+// counts of touching contacts, bridges and gap bridges from the snapshot's contact records. Contacts: with centreInVolume each half of a contact goes
 // to the cell of its particle's centre (Luding 2008, as in the paper); with a smooth
 // kernel it is spread along its branch vector, centre to contact point (Weinhart et al.
 // 2012). Throws std::invalid_argument if the snapshot's arrays disagree in length or

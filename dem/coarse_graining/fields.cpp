@@ -36,6 +36,9 @@ Fields::Fields(const CylindricalGrid& g) : grid(g) {
   I.assign(n, nan);
   mu.assign(n, nan);
   flags.assign(n, 0u);
+  for (std::vector<double>* v : {&coordinationNumber, &bridgesPerParticle, &gapBridgeFraction, &bridgeFormationRate,
+                                 &bridgeRuptureRate, &bridgeFormationsPerStrain, &bridgeRupturesPerStrain})
+    v->assign(n, nan);
 }
 
 double shearStressMagnitude(const Mat3& s) {
@@ -74,6 +77,13 @@ Fields deriveFields(const CellSums& sums, std::size_t samples, const Cylindrical
     f.kineticStress[c] = kinetic;
     f.stress[c] = kinetic + sums.contactMoment[c] * norm;
     f.capillaryStress[c] = sums.capillaryMoment[c] * norm;
+    // Per free particle, the ratio of the sums over all samples (like u): empty cells NaN.
+    if (sums.count[c] > 0.0) {
+      f.coordinationNumber[c] = sums.touching[c] / sums.count[c];
+      f.bridgesPerParticle[c] = sums.bridges[c] / sums.count[c];
+    }
+    const double interacting = sums.touching[c] + sums.gapBridges[c];
+    if (interacting > 0.0) f.gapBridgeFraction[c] = sums.gapBridges[c] / interacting;
     usable[c] = f.count[c] >= avg.minParticles && f.count[c] > 0.0 && std::isfinite(f.omega[c]);
   }
 

@@ -3,6 +3,7 @@
 // the derived fields of Eq. 16-20 and mu = |tau|/p, quality flags, and the shear-band
 // fits of Eq. 21 per height. Written by fieldsFile (layout in docs/file-formats.md).
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "common/fieldsLayout.hpp"
@@ -46,7 +47,17 @@ struct Fields {
   std::vector<double> eta;            // Eq. 19 [Pa s]
   std::vector<double> I;              // Eq. 20
   std::vector<double> mu;             // |tau| / p
-  std::vector<std::uint32_t> flags;   // CellFlag bits
+  std::vector<std::uint32_t> flags;   // CellFlag bits (from the fields above only)
+
+  // Contacts and liquid bridges per free particle, weighted like `count`; NaN in an empty cell.
+  std::vector<double> coordinationNumber;  // touching contacts n_c
+  std::vector<double> bridgesPerParticle;  // liquid bridges (Eq. 12), the paper's n_c,i
+  std::vector<double> gapBridgeFraction;   // gap bridges / (touching + gap bridges)
+  // Bridge events between the first and the last sample (bridgeEventCount.hpp): per unit
+  // volume and time [1/(m^3 s)], and divided by gammadot [1/m^3]; NaN where not counted.
+  std::vector<double> bridgeFormationRate, bridgeRuptureRate;
+  std::vector<double> bridgeFormationsPerStrain, bridgeRupturesPerStrain;
+  std::string bridgeEvents = "not counted";  // "counted ..." or why the event fields are NaN
 
   std::vector<ShearBandFit> shearBands;  // one per row of cells, bottom to top
 

@@ -65,7 +65,10 @@ void writeFieldsXdmf(const std::string& path, const std::string& h5, const Field
       << "      <Geometry GeometryType=\"XYZ\">\n"
       << "        <DataItem Dimensions=\"" << nodes << " 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << h5
       << ":" << layout::xdmfGroup << "/" << layout::xdmf::nodes << "</DataItem>\n      </Geometry>\n";
-  for (const char* name : {c::phi, c::gammadot, c::tau, c::p, c::eta, c::I, c::mu, c::count, c::omega, c::volume})
+  for (const char* name : {c::phi, c::gammadot, c::tau, c::p, c::eta, c::I, c::mu, c::count, c::omega, c::volume,
+                           c::coordinationNumber, c::bridgesPerParticle, c::gapBridgeFraction,
+                           c::bridgeFormationRate, c::bridgeRuptureRate, c::bridgeFormationsPerStrain,
+                           c::bridgeRupturesPerStrain})
     attribute(out, h5, name, "Scalar", n, 1);
   attribute(out, h5, c::flags, "Scalar", n, 1, "UInt", 4);
   attribute(out, h5, c::u, "Vector", n, 3);

@@ -1,8 +1,10 @@
 #include "dem/coarse_graining/fieldsFile.hpp"
 
+#include <array>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/atomicWrite.hpp"
@@ -35,6 +37,21 @@ std::vector<double> column(const std::vector<Mat3>& v) {
     for (int a = 0; a < 3; ++a)
       for (int b = 0; b < 3; ++b) out.push_back(m(a, b));
   return out;
+}
+
+// The per-cell datasets of contacts, bridges and bridge events, by name (written and read
+// alike); F is Fields or const Fields.
+template <class F>
+auto contactFields(F& f) {
+  namespace c = layout::cell;
+  using Column = std::pair<const char*, decltype(&f.coordinationNumber)>;
+  return std::array<Column, 7>{{{c::coordinationNumber, &f.coordinationNumber},
+                                {c::bridgesPerParticle, &f.bridgesPerParticle},
+                                {c::gapBridgeFraction, &f.gapBridgeFraction},
+                                {c::bridgeFormationRate, &f.bridgeFormationRate},
+                                {c::bridgeRuptureRate, &f.bridgeRuptureRate},
+                                {c::bridgeFormationsPerStrain, &f.bridgeFormationsPerStrain},
+                                {c::bridgeRupturesPerStrain, &f.bridgeRupturesPerStrain}}};
 }
 
 template <class Get>
@@ -89,6 +106,7 @@ void writeHdf5(const std::string& path, const std::string& shownPath, const Fiel
     file.writeRows(in(cells, c::sigma), column(f.stress), 9);
     file.writeRows(in(cells, c::sigmaKinetic), column(f.kineticStress), 9);
     file.writeRows(in(cells, c::sigmaCapillary), column(f.capillaryStress), 9);
+    for (const auto& [name, values] : contactFields(f)) file.write(in(cells, name), *values);
   }
   {
     namespace b = layout::band;
@@ -157,9 +175,13 @@ void writeHdf5(const std::string& path, const std::string& shownPath, const Fiel
     file.setAttribute(m, a::outerRadius, config.cell.outerRadius);
     file.setFixedTextAttribute(m, a::stressSign, "compressive positive: sigma = (sum m v'v' - sum f_ij (x) l_ij) / V");
     file.setFixedTextAttribute(m, a::tensorOrder, "row-major in the local basis (r, phi, z)");
+    file.setFixedTextAttribute(m, a::bridgeEvents, f.bridgeEvents);
   }
   for (const layout::DatasetUnit& u : layout::datasetUnits) {
     file.setFixedTextAttribute(in(u.group, u.name), layout::unitsAttribute, u.units);
+  }
+  for (const layout::DatasetDescription& d : layout::datasetDescriptions) {
+    file.setFixedTextAttribute(in(d.group, d.name), layout::descriptionAttribute, d.description);
   }
   file.close();
 }
@@ -249,6 +271,12 @@ Fields readFields(const std::string& path) {
   f.mu = doubles(file, cell(c::mu), n);
   f.omega = doubles(file, cell(c::omega), n);
   f.flags = unsigneds(file, cell(c::flags), n);
+  // Files from before the contact fields lack them: NaN, as where nothing was counted.
+  for (const auto& [name, values] : contactFields(f)) {
+    if (file.exists(cell(name))) *values = doubles(file, cell(name), n);
+  }
+  if (file.hasAttribute(layout::metadataGroup, m::bridgeEvents))
+    f.bridgeEvents = file.textAttribute(layout::metadataGroup, m::bridgeEvents);
   const std::vector<double> u = doubles(file, cell(c::u), 3 * n, 3);
   const std::vector<double> s = doubles(file, cell(c::sigma), 9 * n, 9);
   const std::vector<double> sk = doubles(file, cell(c::sigmaKinetic), 9 * n, 9);

@@ -38,6 +38,7 @@ TimeAverage::TimeAverage(const RunConfig& config)
       grid_(CylindricalGrid::fromConfig(config)),
       kernel_(Kernel::fromConfig(config)),
       sums_(grid_.size()),
+      events_(grid_.size()),
       nextSample_(config.averaging.start) {}
 
 bool TimeAverage::wouldSample(double t) const {
@@ -47,8 +48,10 @@ bool TimeAverage::wouldSample(double t) const {
 }
 
 void TimeAverage::add(const Snapshot& s) {
-  if (!wouldSample(s.shearTime)) return;
-  depositSnapshot(s, grid_, kernel_, sums_);
+  const bool sampled = wouldSample(s.shearTime);
+  if (sampled) depositSnapshot(s, grid_, kernel_, sums_);  // throws before anything is counted
+  events_.offer(s, samples_ > 0, sampled, grid_, kernel_);
+  if (!sampled) return;
   // Simulated times, the clock of the snapshots and particles.pvd (docs/file-formats.md).
   if (samples_ == 0) {
     firstTime_ = s.time;
@@ -72,6 +75,7 @@ Fields TimeAverage::evaluate() const {
   f.timeStart = firstTime_;
   f.timeEnd = lastTime_;
   f.shearStartTime = shearStartTime_;
+  events_.deriveFields(f);
   return f;
 }
 

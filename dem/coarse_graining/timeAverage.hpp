@@ -5,9 +5,12 @@
 // numbers. It takes a snapshot only if its shear time lies in
 // [averaging.start, averaging.end] and is at or after the next sampling instant
 // start + k * interval (within 1 % of the interval): the caller may offer every
-// snapshot it has, denser or sparser than the interval.
+// snapshot it has, denser or sparser than the interval. The liquid-bridge events that
+// the snapshots carry are counted from every snapshot offered, sampled or not, between the
+// first and the last sample (bridgeEventCount.hpp): offer them in time order.
 #include <cstddef>
 
+#include "dem/coarse_graining/bridgeEventCount.hpp"
 #include "dem/coarse_graining/cellSums.hpp"
 #include "dem/coarse_graining/cylindricalGrid.hpp"
 #include "dem/coarse_graining/fields.hpp"
@@ -40,6 +43,7 @@ class TimeAverage {
   CylindricalGrid grid_;
   Kernel kernel_;
   CellSums sums_;
+  BridgeEventCount events_;
   std::size_t samples_ = 0;
   double nextSample_;
   double firstTime_ = 0.0, lastTime_ = 0.0;  // simulated times of the first and last sample

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "dem/core/bridgeEvent.hpp"
 #include "dem/core/particles.hpp"
 #include "dem/core/vector.hpp"
 
@@ -21,6 +22,9 @@ struct ContactRecord {
   Vec3 branchI = Vec3::Zero();          // l_ij: from the centre of i to the contact point
   Vec3 branchJ = Vec3::Zero();          // l_ji: from the centre of j to the contact point
   double overlap = 0.0;  // delta (Eq. 7); negative = bridge gap s = -delta
+  // The pair holds a liquid bridge (Eq. 12): formed at contact and not ruptured since. In a
+  // wet run every touching pair has one; a record with overlap <= 0 is listed for its bridge.
+  bool bridge = false;
 };
 
 // The particle arrays are the engine's own struct (Particles), not a copy of its field
@@ -36,6 +40,8 @@ struct Snapshot : Particles {
   // Per contact, as read from a snapshot file (version >= 2): j's periodic image, -1, 0
   // or +1 sector rotations (dem/io/snapshotFile.hpp, contactImage); empty otherwise.
   std::vector<std::int32_t> contactImage;
+  // The liquid-bridge events since the previous snapshot file (not recorded: none counted).
+  BridgeEventLog bridgeEvents;
 };
 
 }  // namespace wetgran::dem

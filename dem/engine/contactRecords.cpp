@@ -46,6 +46,7 @@ std::vector<ContactRecord> contactRecords(const Particles& p, const NeighbourLis
     rec.i = i;
     rec.j = j;
     rec.overlap = delta;
+    rec.bridge = bridge;
     Vec3 f = Vec3::Zero();
     if (delta > 0.0)
       f = mechanicalForce(law, n, delta, ai, aj, p.velocity[i], p.angularVelocity[i],

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <utility>
 
 #include "dem/engine/contactRecords.hpp"
 #include "dem/engine/engineSetUp.hpp"
@@ -43,6 +44,8 @@ struct DemEngine::Impl {
   ThreadRanges ranges;
   ForceSums sums;
   std::vector<char> moved;  // per range: moved beyond skin/2 this step
+  bool recordBridgeEvents = false;
+  std::vector<BridgeEvent> bridgeEvents;  // recorded since the last takeBridgeEvents()
 
   void setUp() {
     checkParticles(p);
@@ -113,6 +116,7 @@ struct DemEngine::Impl {
     in.gravity = s.gravity;
     in.withRolling = withRolling;
     in.withTorsion = withTorsion;
+    in.recordBridgeEvents = recordBridgeEvents && law.capillary != CapillaryLaw::none;
     return in;
   }
 
@@ -149,6 +153,8 @@ struct DemEngine::Impl {
     time += dt;
     ++steps;
     ++stepsSinceResort;
+    // The forces, and the bridge states with them, are those of the positions at the new time.
+    if (recordBridgeEvents) sums.takeBridgeEvents(time, bridgeEvents);
   }
 
   void setKinematics() {
@@ -254,6 +260,19 @@ DemListState DemEngine::listState() const {
   s.stepsSinceResort = impl_->stepsSinceResort;
   return s;
 }
+
+void DemEngine::setBridgeEventRecording(bool on) { impl_->recordBridgeEvents = on; }
+bool DemEngine::bridgeEventRecording() const { return impl_->recordBridgeEvents; }
+
+std::vector<BridgeEvent> DemEngine::takeBridgeEvents() {
+  std::vector<BridgeEvent> out;
+  out.swap(impl_->bridgeEvents);
+  return out;
+}
+
+const std::vector<BridgeEvent>& DemEngine::bridgeEvents() const { return impl_->bridgeEvents; }
+
+void DemEngine::restoreBridgeEvents(std::vector<BridgeEvent> events) { impl_->bridgeEvents = std::move(events); }
 
 std::vector<ContactRecord> DemEngine::contacts() const {
   return contactRecords(impl_->p, impl_->list, impl_->hist, impl_->images, impl_->law);

@@ -15,6 +15,7 @@
 #include <memory>
 #include <vector>
 
+#include "dem/core/bridgeEvent.hpp"
 #include "dem/core/particles.hpp"
 #include "dem/core/snapshot.hpp"
 #include "dem/geometry/periodicBoundary.hpp"
@@ -87,6 +88,17 @@ class DemEngine {
   // Export for checkpoints (histories as listed, PairHistory::storedImage, sorted by id pair).
   std::vector<PairHistory> histories() const;
   DemListState listState() const;
+
+  // Liquid-bridge events (Eq. 12: a bridge forms at contact, ruptures beyond s_crit),
+  // recorded while recording is on (off at construction) in a wet run, for the event
+  // densities of coarse graining. Counting only: the trajectory is the same either way.
+  void setBridgeEventRecording(bool on);
+  bool bridgeEventRecording() const;
+  // The events recorded since the last take, in the order of the steps (within a step,
+  // in thread order), and forgets them.
+  std::vector<BridgeEvent> takeBridgeEvents();
+  const std::vector<BridgeEvent>& bridgeEvents() const;  // not yet taken
+  void restoreBridgeEvents(std::vector<BridgeEvent> events);  // resume: those not yet taken
 
   // Interacting pairs now (contacts and intact bridges), forces evaluated at the current
   // positions, velocities and springs; indices are current slots.

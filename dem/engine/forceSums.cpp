@@ -6,7 +6,7 @@
 
 namespace wetgran::dem {
 
-ForceSums::ForceSums(int threads) : threads_(threads), spills_(threads) {
+ForceSums::ForceSums(int threads) : threads_(threads), spills_(threads), events_(threads) {
   for (int t = 0; t < threads; ++t) blocks_.emplace_back(new PairBlockResult);
 }
 
@@ -46,7 +46,12 @@ void ForceSums::sumRange(Particles& p, const ForceSumsInput& in, int t) {
   const std::size_t kEnd = list.rowStart[hi];
   for (std::size_t k0 = list.rowStart[lo]; k0 < kEnd; k0 += kPairBlock) {
     const std::size_t k1 = std::min(kEnd, k0 + kPairBlock);
+    // The bridge states before the block, to see which ones it changed: read only, the
+    // kernel and the trajectory stay as they are.
+    std::uint8_t before[kPairBlock];
+    if (in.recordBridgeEvents) std::copy(k.bridge + k0, k.bridge + k1, before);
     computePairBlock(*in.law, k, k0, k1, out);
+    if (in.recordBridgeEvents) noteBridgeChanges(p, in, k0, k1, before, t);
     for (std::size_t q = 0; q < k1 - k0; ++q) {
       const std::size_t pair = k0 + q;
       const std::uint32_t i = list.first[pair], j = list.second[pair];
@@ -67,6 +72,34 @@ void ForceSums::sumRange(Particles& p, const ForceSumsInput& in, int t) {
   }
   for (std::size_t w = in.ranges->walls[t]; w < in.ranges->walls[t + 1]; ++w)
     addWallForce(p, *in.wallContacts, w, *in.walls, *in.contact, in.law->dt);
+}
+
+// A bridge that was not there and is (it formed at contact) or was there and is not (it
+// ruptured beyond s_crit, Eq. 12), at the midpoint of the two centres, j seen through its
+// periodic image (i's frame: r and z, all that coarse graining uses, are those of the
+// pair wherever the seam lies).
+void ForceSums::noteBridgeChanges(const Particles& p, const ForceSumsInput& in, std::size_t k0,
+                                  std::size_t k1, const std::uint8_t* before, int t) {
+  const NeighbourList& list = *in.list;
+  const std::uint8_t* after = in.histories->bridge.data();
+  for (std::size_t k = k0; k < k1; ++k) {
+    if (after[k] == before[k - k0]) continue;
+    BridgeEvent e;
+    const Vec3 xj = in.images->position(p.position[list.second[k]], list.image[k]);
+    e.centre = 0.5 * (p.position[list.first[k]] + xj);
+    e.kind = after[k] != 0 ? BridgeEventKind::formed : BridgeEventKind::ruptured;
+    events_[t].push_back(e);
+  }
+}
+
+void ForceSums::takeBridgeEvents(double time, std::vector<BridgeEvent>& out) {
+  for (std::vector<BridgeEvent>& thread : events_) {
+    for (BridgeEvent& e : thread) {
+      e.time = time;
+      out.push_back(e);
+    }
+    thread.clear();
+  }
 }
 
 // Spills into range t, sources in thread order: deterministic.

@@ -8,6 +8,7 @@
 #include <memory>
 #include <vector>
 
+#include "dem/core/bridgeEvent.hpp"
 #include "dem/core/particles.hpp"
 #include "dem/engine/threadRanges.hpp"
 #include "dem/geometry/planarWall.hpp"
@@ -29,6 +30,8 @@ struct ForceSumsInput {
   const ThreadRanges* ranges = nullptr;
   Vec3 gravity = Vec3::Zero();
   bool withRolling = false, withTorsion = false;
+  // Note each bridge that forms or ruptures in this evaluation (takeBridgeEvents).
+  bool recordBridgeEvents = false;
 };
 
 class ForceSums {
@@ -39,6 +42,11 @@ class ForceSums {
   // tid + nt, ... . Ends with each range's sums complete, after one barrier.
   void computeInRegion(Particles& p, const ForceSumsInput& in, int tid, int nt);
 
+  // Outside the parallel region: appends the bridge events noted since the last call
+  // (ForceSumsInput::recordBridgeEvents) to `out` with time `time`, in thread order
+  // (the same order on every run with the same thread count), and forgets them.
+  void takeBridgeEvents(double time, std::vector<BridgeEvent>& out);
+
  private:
   struct Spill {
     std::uint32_t j;
@@ -47,10 +55,13 @@ class ForceSums {
   };
   void sumRange(Particles& p, const ForceSumsInput& in, int t);
   void mergeSpills(Particles& p, const ForceSumsInput& in, int t) const;
+  void noteBridgeChanges(const Particles& p, const ForceSumsInput& in, std::size_t k0, std::size_t k1,
+                         const std::uint8_t* before, int t);
 
   int threads_;
   std::vector<std::vector<Spill>> spills_;
   std::vector<std::unique_ptr<PairBlockResult>> blocks_;
+  std::vector<std::vector<BridgeEvent>> events_;  // per thread, times filled in by takeBridgeEvents
 };
 
 }  // namespace wetgran::dem

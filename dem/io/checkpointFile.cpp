@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "common/version.hpp"
+#include "dem/io/bridgeEventColumns.hpp"
 #include "dem/io/particleColumns.hpp"
 #include "dem/io/runId.hpp"
 #include "common/atomicWrite.hpp"
@@ -113,6 +114,8 @@ void writeCheckpoint(const std::string& path, const RheometerState& state, const
     // restores the springs of seam pairs bit for bit. Absent in older checkpoints.
     file.write("/histories/storedImage",
                column<std::uint8_t>(h, [](const PairHistory& x) { return x.storedImage; }));
+    // The bridge events since the last snapshot file (counting only; absent when not recording).
+    writeBridgeEvents(file, state.bridgeEvents);
     file.close();
   });
 }
@@ -184,6 +187,7 @@ Checkpoint readCheckpoint(const std::string& path) {
   }
   if (!file.hasChecksums()) warnUnverified(path, "checkpoint");
   checkState(path, c);
+  s.bridgeEvents = readBridgeEvents(file, s.time);
   return c;
 }
 

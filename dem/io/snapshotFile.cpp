@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "common/version.hpp"
+#include "dem/io/bridgeEventColumns.hpp"
 #include "dem/io/particleColumns.hpp"
 #include "dem/io/runId.hpp"
 #include "common/atomicWrite.hpp"
@@ -95,6 +96,11 @@ void writeSnapshot(const std::string& path, const Snapshot& s, const RunConfig& 
     file.writeRows("/contacts/image", column<std::int32_t>(c, [&](const ContactRecord& r) {
                      return static_cast<std::int32_t>(contactImage(s, r, angle));
                    }), 1);
+    // Whether the pair holds a liquid bridge (Eq. 12); absent in older files.
+    file.write("/contacts/bridge", column<std::uint8_t>(c, [](const ContactRecord& r) {
+                 return static_cast<std::uint8_t>(r.bridge ? 1 : 0);
+               }));
+    writeBridgeEvents(file, s.bridgeEvents);
     file.close();
   });
 }
@@ -151,6 +157,15 @@ Snapshot readSnapshot(const std::string& path) {
       s.contactImage.push_back(static_cast<std::int32_t>(k));
     }
   }
+  // Older files have no bridge flags: a pair in the gap is listed only for its bridge,
+  // and a touching one has a bridge where a capillary force acts on it.
+  std::vector<std::uint8_t> bridge;
+  if (file.exists("/contacts/bridge")) {
+    bridge = file.readUint8("/contacts/bridge");
+    requireLength(file, "/contacts/bridge", bridge.size(), m);
+  } else {
+    for (std::size_t k = 0; k < m; ++k) bridge.push_back(overlap[k] <= 0.0 || capillary[k] != Vec3::Zero());
+  }
   s.contacts.resize(m);
   for (std::size_t k = 0; k < m; ++k) {
     if (i[k] >= n || j[k] >= n) {
@@ -159,7 +174,7 @@ Snapshot readSnapshot(const std::string& path) {
                                " particles");
     }
     s.contacts[k] = ContactRecord{i[k], j[k], force[k], capillary[k], branchI[k], branchJ[k],
-                                  overlap[k]};
+                                  overlap[k], bridge[k] != 0};
   }
   // The physical check on load (dem/io/stateChecks), in the cell of the run that wrote it.
   if (!file.hasChecksums()) warnUnverified(path, "snapshot");
@@ -168,6 +183,7 @@ Snapshot readSnapshot(const std::string& path) {
   requireFinite(path, "root attribute 'angularVelocity'", s.wallAngularVelocity);
   checkParticleValues(path, s);
   checkContacts(path, s.contacts);
+  s.bridgeEvents = readBridgeEvents(file, s.time);
   // An empty configuration text (only programs that write snapshots themselves, never
   // `run`) names no cell to check against.
   const std::string configText = file.readText("/metadata/config");

@@ -10,6 +10,7 @@ wetgran_add_test(test_coarse_graining
     test_shearBand.cpp
     test_timeAverage.cpp
     test_fieldsFile.cpp
+    test_contactFields.cpp
   LIBS wetgran_coarse_graining)
 target_link_libraries(test_coarse_graining PRIVATE hdf5::hdf5)  # test_fieldsFile reads as h5py would
 # The engine's contact records across the periodic seam, deposited (issue 10, item 1).

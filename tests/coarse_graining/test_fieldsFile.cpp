@@ -30,7 +30,9 @@ class FieldsFile : public ::testing::Test {
 TEST_F(FieldsFile, RoundTripKeepsEveryField) {
   RunConfig config = test::smallConfig();
   config.sourceText = "[cell]\ninnerRadius = 0.02\n";
-  const Fields f = someFields(config);
+  Fields f = someFields(config);
+  for (std::size_t c = 0; c < f.grid.size(); ++c) f.bridgeRuptureRate[c] = 1e3 * double(c);  // not all NaN
+  f.bridgeEvents = "counted (test)";
   const std::string path = (dir_ / "fields.h5").string();
   writeFields(path, f, config);
   const Fields g = readFields(path);
@@ -42,7 +44,9 @@ TEST_F(FieldsFile, RoundTripKeepsEveryField) {
     EXPECT_EQ(g.r[c], f.r[c]);
     EXPECT_EQ(g.z[c], f.z[c]);
     for (auto m : {&Fields::phi, &Fields::count, &Fields::gammadot, &Fields::tau, &Fields::p, &Fields::eta,
-                   &Fields::I, &Fields::mu, &Fields::omega})
+                   &Fields::I, &Fields::mu, &Fields::omega, &Fields::coordinationNumber, &Fields::bridgesPerParticle,
+                   &Fields::gapBridgeFraction, &Fields::bridgeFormationRate, &Fields::bridgeRuptureRate,
+                   &Fields::bridgeFormationsPerStrain, &Fields::bridgeRupturesPerStrain})
       EXPECT_TRUE(same((g.*m)[c], (f.*m)[c])) << c;
     EXPECT_EQ(g.flags[c], f.flags[c]);
     for (int a = 0; a < 3; ++a) {
@@ -60,6 +64,7 @@ TEST_F(FieldsFile, RoundTripKeepsEveryField) {
     EXPECT_EQ(g.shearBands[k].status, f.shearBands[k].status);
   }
   EXPECT_EQ(readFieldsConfigText(path), config.sourceText);
+  EXPECT_EQ(g.bridgeEvents, f.bridgeEvents);
 }
 
 TEST_F(FieldsFile, CompanionsFollowTheContract) {
@@ -219,6 +224,19 @@ TEST_F(SelfDescribingFields, EveryDatasetHasUnits) {
   EXPECT_EQ(textAttribute(f.id, "/cells/tau", "units"), "Pa");
   EXPECT_EQ(textAttribute(f.id, "/cells/gammadot", "units"), "1/s");
   EXPECT_EQ(textAttribute(f.id, "/cells/phi", "units"), "1");
+}
+
+TEST_F(SelfDescribingFields, ContactFieldsHaveUnitsAndDescriptions) {
+  const H5 f(path_);
+  EXPECT_EQ(textAttribute(f.id, "/cells/coordinationNumber", "units"), "1");
+  EXPECT_EQ(textAttribute(f.id, "/cells/bridgeRuptureRate", "units"), "1/(m^3 s)");
+  EXPECT_EQ(textAttribute(f.id, "/cells/bridgeRupturesPerStrain", "units"), "1/m^3");
+  for (const char* name : {"coordinationNumber", "bridgesPerParticle", "gapBridgeFraction", "bridgeFormationRate",
+                           "bridgeRuptureRate", "bridgeFormationsPerStrain", "bridgeRupturesPerStrain"}) {
+    const std::string path = std::string("/cells/") + name;
+    EXPECT_GT(textAttribute(f.id, path.c_str(), "description").size(), 20u) << path;
+  }
+  EXPECT_EQ(textAttribute(f.id, "/metadata", "bridgeEvents"), fields_->bridgeEvents);
 }
 
 TEST_F(SelfDescribingFields, CountsAreIntegers) {

@@ -16,9 +16,23 @@ Snapshot sampleAt(double t) {
   Snapshot s = test::randomRotatingParticles(test::smallConfig(), 500, 0.02, [&](double r, double) { return 0.05 + r * t; }, 9);
   s.time = 1.0 + t;
   s.shearTime = t;
-  for (std::uint32_t k = 0; k + 1 < 500; k += 5) test::addContact(s, k, k + 1, Vec3(1e-3, 2e-3, -1e-3), Vec3(0, 1e-4, 0));
+  for (std::uint32_t k = 0; k + 1 < 500; k += 5) {
+    test::addContact(s, k, k + 1, Vec3(1e-3, 2e-3, -1e-3), Vec3(0, 1e-4, 0));
+    s.contacts.back().overlap = k % 3 == 0 ? -1e-5 : 1e-5;  // bridges across a gap and touching pairs
+    s.contacts.back().bridge = k % 2 == 0;
+  }
   return s;
 }
+
+// The bridge events since the snapshot at simulated time `since`: a few at particles' places.
+BridgeEventLog eventsSince(const Snapshot& s, double since) {
+  BridgeEventLog log{true, since, {}};
+  for (std::size_t k = 0; k < 40; ++k)
+    log.events.push_back(BridgeEvent{s.time, s.position[7 * k], k % 3 ? BridgeEventKind::ruptured : BridgeEventKind::formed});
+  return log;
+}
+
+bool same(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); }
 
 std::string messageOf(const std::function<void()>& f) {
   try {
@@ -62,8 +76,11 @@ TEST(TimeAverage, OfflineFromSnapshotFilesEqualsOnline) {
   const auto dir = std::filesystem::temp_directory_path() / "wetgran-cg-offline";
   std::filesystem::create_directories(dir);
   TimeAverage online(config), offline(config);
+  double previous = 0.0;
   for (int k = 0; k <= 10; ++k) {
-    const Snapshot s = sampleAt(0.1 * k);
+    Snapshot s = sampleAt(0.1 * k);
+    s.bridgeEvents = eventsSince(s, previous);
+    previous = s.time;
     online.add(s);
     const std::string path = (dir / ("snapshot_" + std::to_string(k) + ".h5")).string();
     io::writeSnapshot(path, s, config);
@@ -77,7 +94,19 @@ TEST(TimeAverage, OfflineFromSnapshotFilesEqualsOnline) {
     EXPECT_DOUBLE_EQ(a.p[c], b.p[c]);
     EXPECT_DOUBLE_EQ(a.tau[c], b.tau[c]);
     EXPECT_EQ(a.gammadot[c] == b.gammadot[c] || (std::isnan(a.gammadot[c]) && std::isnan(b.gammadot[c])), true);
+    // Contacts and bridges per particle from the records, the events from the chain of files.
+    for (auto m : {&Fields::coordinationNumber, &Fields::bridgesPerParticle, &Fields::gapBridgeFraction,
+                   &Fields::bridgeFormationRate, &Fields::bridgeRuptureRate, &Fields::bridgeRupturesPerStrain})
+      EXPECT_TRUE(same((a.*m)[c], (b.*m)[c])) << c;
   }
+  EXPECT_EQ(a.bridgeEvents, b.bridgeEvents);
+  double n = 0.0, ruptures = 0.0;
+  for (std::size_t c = 0; c < a.grid.size(); ++c) {
+    if (std::isfinite(a.coordinationNumber[c])) n += a.coordinationNumber[c];
+    ruptures += a.bridgeRuptureRate[c];
+  }
+  EXPECT_GT(n, 0.0);
+  EXPECT_GT(ruptures, 0.0);
   std::filesystem::remove_all(dir);
 }
 

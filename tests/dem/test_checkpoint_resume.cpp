@@ -22,6 +22,7 @@
 
 #include "dem/app/runDriver.hpp"
 #include "dem/app/snapshotList.hpp"
+#include "dem/coarse_graining/fieldsFile.hpp"
 #include "dem/config/configReader.hpp"
 #include "dem/io/checkpointFile.hpp"
 #include "dem/io/snapshotFile.hpp"
@@ -99,6 +100,7 @@ void expectSameSnapshots(const fs::path& a, const fs::path& b) {
   const auto listB = app::listSnapshots(b / "snapshots");
   ASSERT_EQ(listA.size(), listB.size());
   ASSERT_GT(listA.size(), 2u);
+  std::size_t events = 0;
   for (std::size_t k = 0; k < listA.size(); ++k) {
     EXPECT_EQ(listA[k].step, listB[k].step);
     const Snapshot x = readSnapshot(listA[k].path.string());
@@ -108,8 +110,20 @@ void expectSameSnapshots(const fs::path& a, const fs::path& b) {
     ASSERT_EQ(x.contacts.size(), y.contacts.size());
     for (std::size_t c = 0; c < x.contacts.size(); ++c) {
       EXPECT_EQ(x.contacts[c].force, y.contacts[c].force);
+      EXPECT_EQ(x.contacts[c].bridge, y.contacts[c].bridge);
     }
+    // The liquid-bridge events since the previous file: none lost or doubled by a resume.
+    EXPECT_TRUE(y.bridgeEvents.recorded) << listB[k].path;
+    EXPECT_EQ(x.bridgeEvents.since, y.bridgeEvents.since) << listB[k].path;
+    ASSERT_EQ(x.bridgeEvents.events.size(), y.bridgeEvents.events.size()) << listB[k].path;
+    for (std::size_t e = 0; e < x.bridgeEvents.events.size(); ++e) {
+      EXPECT_EQ(x.bridgeEvents.events[e].time, y.bridgeEvents.events[e].time);
+      EXPECT_EQ(x.bridgeEvents.events[e].centre, y.bridgeEvents.events[e].centre);
+      EXPECT_EQ(x.bridgeEvents.events[e].kind, y.bridgeEvents.events[e].kind);
+    }
+    events += y.bridgeEvents.events.size();
   }
+  EXPECT_GT(events, 0u) << "the test run should break and form bridges";
 }
 
 // The step at which `phase` ended, from the line "<phase> ended at step N" of run.log.
@@ -144,7 +158,9 @@ void resumeGivesTheSameTrajectory(int threads) {
   app::DriverOptions stopWhileShearing = quiet;
   stopWhileShearing.stopAfterSteps = (settleEnd + shearEnd) / 2 + 3 - firstStop;
   ASSERT_EQ(app::resumeRun((root / "pieces").string(), stopWhileShearing), app::RunOutcome::stopped);
-  EXPECT_EQ(io::readCheckpoint((root / "pieces" / "checkpoint.h5").string()).state.phase, Phase::shear);
+  const io::Checkpoint midShear = io::readCheckpoint((root / "pieces" / "checkpoint.h5").string());
+  EXPECT_EQ(midShear.state.phase, Phase::shear);
+  EXPECT_TRUE(midShear.state.bridgeEvents.recorded) << "stopped between two snapshots: events pending";
   ASSERT_EQ(app::resumeRun((root / "pieces").string(), quiet), app::RunOutcome::finished);
 
   const io::Checkpoint whole = io::readCheckpoint((root / "whole" / "checkpoint.h5").string());
@@ -160,6 +176,18 @@ void resumeGivesTheSameTrajectory(int threads) {
   b << piecesCells.rdbuf();
   EXPECT_FALSE(a.str().empty());
   EXPECT_EQ(a.str(), b.str());
+  // ... and so do the bridge-event densities, which no snapshot before the stop holds whole.
+  const cg::Fields wholeFields = cg::readFields((root / "whole" / "fields.h5").string());
+  const cg::Fields piecesFields = cg::readFields((root / "pieces" / "fields.h5").string());
+  EXPECT_EQ(wholeFields.bridgeEvents, piecesFields.bridgeEvents);
+  EXPECT_NE(piecesFields.bridgeEvents.find("counted by the engine"), std::string::npos) << piecesFields.bridgeEvents;
+  double ruptured = 0.0;
+  for (std::size_t c = 0; c < wholeFields.grid.size(); ++c) {
+    EXPECT_EQ(wholeFields.bridgeRuptureRate[c], piecesFields.bridgeRuptureRate[c]) << c;
+    EXPECT_EQ(wholeFields.bridgeFormationRate[c], piecesFields.bridgeFormationRate[c]) << c;
+    ruptured += piecesFields.bridgeRuptureRate[c];
+  }
+  EXPECT_GT(ruptured, 0.0);
   fs::remove_all(root);
 }
 

@@ -7,30 +7,14 @@
 #include <cstring>
 
 #include "dem/experiments/splitBottom/splitBottomRheometer.hpp"
+#include "tests/dem/smallWetCell.hpp"
 
 using namespace wetgran::dem;
 
 namespace {
 
-// A small wet sector: ~200 free particles, seconds to run.
-RunConfig smallCell() {
-  RunConfig c;
-  c.threads = 2;
-  c.cell.innerRadius = 10e-3;
-  c.cell.splitRadius = 20e-3;
-  c.cell.outerRadius = 30e-3;
-  c.cell.fillHeight = 4.5e-3;
-  c.cell.sectorAngle = Angle::fromDegrees(45.0);
-  c.cell.rotationFrequency = 0.5;
-  c.material.capillary.law = CapillaryLaw::willettSimple;
-  c.material.capillary.bridgeVolume = 4.2e-12;
-  c.material.contact.tangential.friction = 0.3;
-  c.protocol.fill = FillMethod::randomInsertion;
-  c.protocol.maxSettleTime = 0.02;
-  c.protocol.shearDuration = 0.02;
-  c.protocol.resortInterval = 50;
-  return c;
-}
+// The small wet sector shared with test_determinism / test_bridgeEvents.
+constexpr auto smallCell = &wetgran::dem::testing::smallWetCell;
 
 bool sameBits(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)) == 0;

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "dem/core/bridgeEvent.hpp"
 #include "dem/core/pairHistory.hpp"
 #include "dem/core/particles.hpp"
 #include "dem/core/vector.hpp"
@@ -33,6 +34,11 @@ struct RheometerState {
   // sums keep their order and the continuation is bit-identical.
   std::vector<Vec3> neighbourReference;
   std::int64_t stepsSinceResort = 0;
+  // The liquid-bridge events recorded since the last snapshot file (recorded: recording
+  // is on; since: that file's time), which no file holds yet: a resumed run puts them
+  // into its next snapshot, so no event is lost or counted twice. Counting only; the
+  // trajectory does not depend on it.
+  BridgeEventLog bridgeEvents;
 };
 
 }  // namespace wetgran::dem

@@ -88,6 +88,7 @@ struct SplitBottomRheometer::Impl {
   double wallAngle = 0.0;
   double fillDuration = 0.0;
   std::size_t freeCount = 0;
+  double bridgeEventsSince = 0.0;  // simulated time of the last takeBridgeEvents() (while recording)
 
   double omega() const { return 2.0 * M_PI * config.cell.rotationFrequency; }
 
@@ -163,6 +164,11 @@ SplitBottomRheometer::SplitBottomRheometer(const RunConfig& config, const Rheome
   impl_->phaseStart = state.phaseStartTime;
   impl_->wallAngle = state.wallAngle;
   impl_->freeCount = impl_->dem->freeParticleCount();
+  if (state.bridgeEvents.recorded) {
+    impl_->dem->setBridgeEventRecording(true);
+    impl_->dem->restoreBridgeEvents(state.bridgeEvents.events);
+    impl_->bridgeEventsSince = state.bridgeEvents.since;
+  }
 }
 
 SplitBottomRheometer::~SplitBottomRheometer() = default;
@@ -191,6 +197,25 @@ std::size_t SplitBottomRheometer::particleCount() const { return impl_->dem->par
 std::size_t SplitBottomRheometer::freeParticleCount() const { return impl_->freeCount; }
 const RunConfig& SplitBottomRheometer::config() const { return impl_->config; }
 
+BridgeEventLog SplitBottomRheometer::takeBridgeEvents() {
+  Impl& m = *impl_;
+  BridgeEventLog log;
+  log.recorded = true;
+  log.since = m.dem->time();
+  if (m.dem->bridgeEventRecording()) {
+    log.since = m.bridgeEventsSince;
+    log.events = m.dem->takeBridgeEvents();
+  }
+  m.dem->setBridgeEventRecording(true);
+  m.bridgeEventsSince = m.dem->time();
+  return log;
+}
+
+void SplitBottomRheometer::stopBridgeEvents() {
+  impl_->dem->setBridgeEventRecording(false);
+  impl_->dem->takeBridgeEvents();
+}
+
 RheometerState SplitBottomRheometer::captureState() const {
   RheometerState s;
   s.particles = impl_->dem->particles();
@@ -204,6 +229,11 @@ RheometerState SplitBottomRheometer::captureState() const {
   const DemListState list = impl_->dem->listState();
   s.neighbourReference = list.reference;
   s.stepsSinceResort = list.stepsSinceResort;
+  s.bridgeEvents.recorded = impl_->dem->bridgeEventRecording();
+  if (s.bridgeEvents.recorded) {
+    s.bridgeEvents.since = impl_->bridgeEventsSince;
+    s.bridgeEvents.events = impl_->dem->bridgeEvents();
+  }
   return s;
 }
 

@@ -35,6 +35,13 @@ class SplitBottomRheometer {
   std::size_t particleCount() const;   // all, walls included
   std::size_t freeParticleCount() const;
 
+  // The liquid-bridge events (formed, ruptured; Eq. 12) since the last call, for the
+  // snapshot file being written: the first call starts the engine's recording and returns
+  // an empty log from now. Counting only: the trajectory is the same with or without it.
+  BridgeEventLog takeBridgeEvents();
+  // Stops the recording and drops what it holds (no snapshot file will take it).
+  void stopBridgeEvents();
+
   RheometerState captureState() const;  // for checkpoints
   Snapshot snapshot() const;             // positions, velocities, contacts (for output/CG)
   const RunConfig& config() const;
