@@ -18,6 +18,9 @@ inline constexpr char format[] = "wetgran-fields";
 // 2: format attributes, units on every dataset, integer counts, simulated times with
 // the shear start recorded, /metadata name and runId, a temporal collection in the xdmf.
 // 3: per-cell time-series errors (cellErrorDatasets) and shear bands fitted with them.
+// Added within version 3, each absent from files written before it (readers check for
+// them): the shear-band verdict, the band's resolution and averagingWarnings, and the
+// contacts and bridges (contactDatasets, metadata::bridgeEvents).
 inline constexpr int formatVersion = 3;
 
 // Groups of fields.h5.
@@ -45,6 +48,14 @@ inline constexpr char tauError[] = "tauError", pError[] = "pError", gammadotErro
                       muError[] = "muError", omegaError[] = "omegaError",
                       tauEffectiveSamples[] = "tauEffectiveSamples",
                       omegaEffectiveSamples[] = "omegaEffectiveSamples";
+// Contacts and liquid bridges per free particle (from each sample's contact records) and
+// the bridge events per unit volume and time, and per unit volume and strain (counted by
+// the engine between samples; NaN where not counted, metadata::bridgeEvents says why).
+inline constexpr char coordinationNumber[] = "coordinationNumber", bridgesPerParticle[] = "bridgesPerParticle",
+                      gapBridgeFraction[] = "gapBridgeFraction", bridgeFormationRate[] = "bridgeFormationRate",
+                      bridgeRuptureRate[] = "bridgeRuptureRate",
+                      bridgeFormationsPerStrain[] = "bridgeFormationsPerStrain",
+                      bridgeRupturesPerStrain[] = "bridgeRupturesPerStrain";
 }  // namespace cell
 
 // The flat table the fitting layer reads: these /cells datasets, and cells.csv's
@@ -132,6 +143,8 @@ inline std::vector<std::string> splitLines(const std::string& text) {
   }
   return lines;
 }
+// Whether the bridge-event datasets hold numbers: "counted ..." or why they are NaN (text).
+inline constexpr char bridgeEvents[] = "bridgeEvents";
 }  // namespace metadata
 
 // The shear-band verdict (issue 10, item 3): did the run make a split-bottom shear band?
@@ -200,6 +213,32 @@ inline constexpr std::array<DescribedDataset, 7> cellErrorDatasets{{
      "effective number of independent samples of tau: samples x (error at the base blocks / tauError)^2"},
     {{cellsGroup, cell::omegaEffectiveSamples, "1"},
      "effective number of independent samples of omega: samples x (error at the base blocks / omegaError)^2"},
+}};
+
+// The per-cell datasets of contacts, liquid bridges and bridge events (issue 10, item 8;
+// float64, NaN where not counted, metadata::bridgeEvents says why), each with `units` and
+// a `description` that says in a sentence what is counted (docs/coarse-graining.md,
+// "Contacts and liquid bridges"). Files written before them have none.
+inline constexpr std::array<DescribedDataset, 7> contactDatasets{{
+    {{cellsGroup, cell::coordinationNumber, "1"},
+     "coordination number n_c: touching contacts (overlap > 0, with free or wall particles) per free particle, "
+     "time-averaged with the weights of count"},
+    {{cellsGroup, cell::bridgesPerParticle, "1"},
+     "liquid bridges per free particle (Eq. 12: touching, or across a gap s <= s_crit since their last contact), "
+     "the paper's n_c,i; time-averaged with the weights of count"},
+    {{cellsGroup, cell::gapBridgeFraction, "1"},
+     "fraction of the free particles' interacting pairs (touching, or bridged across a gap) that are bridges "
+     "across a gap"},
+    {{cellsGroup, cell::bridgeFormationRate, "1/(m^3 s)"},
+     "liquid bridges formed (at contact, Eq. 12) per unit volume and time, at the midpoint of the pair, between "
+     "the first and the last sample"},
+    {{cellsGroup, cell::bridgeRuptureRate, "1/(m^3 s)"},
+     "liquid bridges ruptured (gap beyond s_crit, Eq. 12) per unit volume and time, at the midpoint of the pair, "
+     "between the first and the last sample"},
+    {{cellsGroup, cell::bridgeFormationsPerStrain, "1/m^3"},
+     "bridgeFormationRate / gammadot: formed per unit volume and strain"},
+    {{cellsGroup, cell::bridgeRupturesPerStrain, "1/m^3"},
+     "bridgeRuptureRate / gammadot: ruptured per unit volume and strain"},
 }};
 
 // The companions beside a fields file, named after it so that two fields files in one

@@ -60,8 +60,9 @@ std::size_t coarseGrainRun(const std::string& runFolder, const CoarseGrainOption
   cg::writeFields(h5, fields, config);
   out << "coarse-grained " << average.sampleCount() << " of " << files.size()
       << " snapshots -> " << h5 << ", " << cg::xdmfPathFor(h5) << ", " << cg::csvPathFor(h5) << ", "
-      << cg::shearBandsCsvPathFor(h5) << "\n"
-      << cg::verdictLine(fields.verdict) << std::endl;
+      << cg::shearBandsCsvPathFor(h5) << std::endl;
+  // The event densities need the events between the snapshots, which only the files say.
+  out << "liquid-bridge events: " << fields.bridgeEvents << "\n" << cg::verdictLine(fields.verdict) << std::endl;
   for (const std::string& w : fields.warnings) out << "warning: fields: " << w << std::endl;
   return average.sampleCount();
 }

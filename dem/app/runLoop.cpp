@@ -205,6 +205,10 @@ void RunLoop::emitShearEvents(std::int64_t k) {
   if (!due.any()) return;
   Snapshot snap = sim_->snapshot();
   if (due.snapshot) {
+    // The bridge events since the previous snapshot file go into this one (the first
+    // file starts the count), so that a resume or an off-line coarse-grain sees them.
+    snap.bridgeEvents = sim_->takeBridgeEvents();
+    if (!schedule_.snapshotAfter(k)) sim_->stopBridgeEvents();
     fs::create_directories(folder_.snapshots());
     writeSnapshot(folder_.snapshot(sim_->step()).string(), snap, config_);
     if (average_) average_->add(snap);
@@ -264,6 +268,7 @@ std::string RunLoop::writeAverage() {
   say("fields: " + folder_.fields().string() + " (" + std::to_string(average_->sampleCount()) +
       " samples), " + cg::xdmfPathFor(folder_.fields().string()) + ", " +
       cg::csvPathFor(folder_.fields().string()));
+  say("liquid-bridge events: " + fields.bridgeEvents);
   say(cg::verdictLine(fields.verdict));
   // What the averaging cannot resolve is said, not hidden (also in /metadata averagingWarnings).
   for (const std::string& w : fields.warnings) say("warning: fields: " + w);

@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "common/atomicWrite.hpp"
@@ -61,13 +62,26 @@ constexpr char errorMethodText[] =
     "coarser standard error is not larger by more than its own statistical error; a block's fields from its "
     "own sums (ratios of block means); cells are correlated in space, which these errors do not describe";
 
-// Version 3: always written, NaN where no error was estimated (too few blocks).
-void writeErrors(Hdf5File& file, const Fields& f) {
-  const std::size_t n = f.grid.size();
+// The contacts and bridges of the cells, in the order of layout::contactDatasets; F is
+// Fields or const Fields.
+template <class F>
+auto contactColumns(F& f) {
+  const auto columns = std::array{&f.coordinationNumber,  &f.bridgesPerParticle,        &f.gapBridgeFraction,
+                                  &f.bridgeFormationRate, &f.bridgeRuptureRate,         &f.bridgeFormationsPerStrain,
+                                  &f.bridgeRupturesPerStrain};
+  static_assert(columns.size() == layout::contactDatasets.size());
+  return columns;
+}
+
+// Per-cell datasets with their units and description (cellErrorDatasets, contactDatasets):
+// always written, NaN where a column is empty (no error estimated: too few blocks).
+template <std::size_t N, class Columns>
+void writeDescribed(Hdf5File& file, const std::array<layout::DescribedDataset, N>& datasets,
+                    const Columns& columns, std::size_t n) {
+  static_assert(std::tuple_size_v<Columns> == N);
   const std::vector<double> none(n, std::numeric_limits<double>::quiet_NaN());
-  const auto columns = errorColumns(f.errors);
-  for (std::size_t k = 0; k < columns.size(); ++k) {
-    const layout::DescribedDataset& d = layout::cellErrorDatasets[k];
+  for (std::size_t k = 0; k < N; ++k) {
+    const layout::DescribedDataset& d = datasets[k];
     const std::string name = in(d.dataset.group, d.dataset.name);
     file.write(name, columns[k]->size() == n ? *columns[k] : none);
     file.setFixedTextAttribute(name, layout::unitsAttribute, d.dataset.units);
@@ -120,7 +134,8 @@ void writeHdf5(const std::string& path, const std::string& shownPath, const Fiel
     file.writeRows(in(cells, c::sigma), column(f.stress), 9);
     file.writeRows(in(cells, c::sigmaKinetic), column(f.kineticStress), 9);
     file.writeRows(in(cells, c::sigmaCapillary), column(f.capillaryStress), 9);
-    writeErrors(file, f);
+    writeDescribed(file, layout::cellErrorDatasets, errorColumns(f.errors), g.size());  // version 3
+    writeDescribed(file, layout::contactDatasets, contactColumns(f), g.size());
   }
   {
     namespace b = layout::band;
@@ -205,6 +220,7 @@ void writeHdf5(const std::string& path, const std::string& shownPath, const Fiel
     file.setFixedTextAttribute(m, a::shearBandVerdictText, f.verdict.sentence);
     file.setAttribute(m, a::staticBottomOmegaRatio, f.verdict.staticBottomOmegaRatio);
     file.setFixedTextAttribute(m, a::averagingWarnings, a::joinLines(f.warnings));
+    file.setFixedTextAttribute(m, a::bridgeEvents, f.bridgeEvents);
   }
   for (const layout::DatasetUnit& u : layout::datasetUnits) {
     file.setFixedTextAttribute(in(u.group, u.name), layout::unitsAttribute, u.units);
@@ -303,6 +319,14 @@ Fields readFields(const std::string& path) {
   f.mu = doubles(file, cell(c::mu), n);
   f.omega = doubles(file, cell(c::omega), n);
   f.flags = unsigneds(file, cell(c::flags), n);
+  // Files from before the contact fields lack them: NaN, as where nothing was counted.
+  const auto contacts = contactColumns(f);
+  for (std::size_t k = 0; k < contacts.size(); ++k) {
+    const char* name = layout::contactDatasets[k].dataset.name;
+    if (file.exists(cell(name))) *contacts[k] = doubles(file, cell(name), n);
+  }
+  if (file.hasAttribute(layout::metadataGroup, m::bridgeEvents))
+    f.bridgeEvents = file.textAttribute(layout::metadataGroup, m::bridgeEvents);
   const std::vector<double> u = doubles(file, cell(c::u), 3 * n, 3);
   const std::vector<double> s = doubles(file, cell(c::sigma), 9 * n, 9);
   const std::vector<double> sk = doubles(file, cell(c::sigmaKinetic), 9 * n, 9);

@@ -46,8 +46,9 @@ double instantOf(double t, const CoarseGrainingParameters& a) {
 // blocks (and no errors below minBlocks) rather than exhausting the machine.
 constexpr double maxBlockSumsBytes = 1024.0 * 1024.0 * 1024.0;
 
-// CellSums per cell: four scalars, a vector and three tensors.
-constexpr double bytesPerCell = sizeof(double) * (4 + 3 + 3 * 9);
+// CellSums per cell: seven scalars (four of the particles, three of their contacts and
+// bridges), a vector and three tensors.
+constexpr double bytesPerCell = sizeof(double) * (7 + 3 + 3 * 9);
 
 std::size_t blocksFor(std::size_t instants, std::size_t cells) {
   const double affordable = std::floor(maxBlockSumsBytes / (bytesPerCell * static_cast<double>(std::max<std::size_t>(cells, 1))));
@@ -61,6 +62,7 @@ TimeAverage::TimeAverage(const RunConfig& config)
       kernel_(Kernel::fromConfig(config)),
       instants_(static_cast<std::size_t>(std::max(0.0, instantOf(config.averaging.end, config.averaging))) + 1),
       blocks_(blocksFor(instants_, grid_.size())),
+      events_(grid_.size()),
       nextSample_(config.averaging.start) {}
 
 bool TimeAverage::wouldSample(double t) const {
@@ -70,21 +72,26 @@ bool TimeAverage::wouldSample(double t) const {
 }
 
 void TimeAverage::add(const Snapshot& s) {
-  if (!wouldSample(s.shearTime)) return;
+  const bool sampled = wouldSample(s.shearTime);
   const CoarseGrainingParameters& a = config_.averaging;
   const double k = instantOf(s.shearTime, a);
-  const std::size_t block = blockOfInstant(static_cast<std::size_t>(std::max(k, 0.0)), instants_, blocks_);
-  // Deposited before any state changes: a malformed snapshot throws and leaves none.
-  if (blockIndex_.empty() || blockIndex_.back() != block) {
-    CellSums fresh(grid_.size());
-    depositSnapshot(s, grid_, kernel_, fresh);
-    blockSums_.push_back(std::move(fresh));
-    blockIndex_.push_back(block);
-    blockSamples_.push_back(0);
-  } else {
-    depositSnapshot(s, grid_, kernel_, blockSums_.back());
+  if (sampled) {
+    const std::size_t block = blockOfInstant(static_cast<std::size_t>(std::max(k, 0.0)), instants_, blocks_);
+    // Deposited before any state changes: a malformed snapshot throws and leaves none.
+    if (blockIndex_.empty() || blockIndex_.back() != block) {
+      CellSums fresh(grid_.size());
+      depositSnapshot(s, grid_, kernel_, fresh);
+      blockSums_.push_back(std::move(fresh));
+      blockIndex_.push_back(block);
+      blockSamples_.push_back(0);
+    } else {
+      depositSnapshot(s, grid_, kernel_, blockSums_.back());
+    }
+    ++blockSamples_.back();
   }
-  ++blockSamples_.back();
+  // Every snapshot offered, sampled or not, carries the bridge events since the one before.
+  events_.offer(s, samples_ > 0, sampled, grid_, kernel_);
+  if (!sampled) return;
   // Simulated times, the clock of the snapshots and particles.pvd (docs/file-formats.md).
   if (samples_ == 0) {
     firstTime_ = s.time;
@@ -108,6 +115,7 @@ Fields TimeAverage::evaluate() const {
   f.timeStart = firstTime_;
   f.timeEnd = lastTime_;
   f.shearStartTime = shearStartTime_;
+  events_.deriveFields(f);
   return f;
 }
 
