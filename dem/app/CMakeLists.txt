@@ -9,7 +9,8 @@ add_library(wetgran_dem_app STATIC
   runDriver.cpp
   runLoop.cpp
   snapshotList.cpp
-  stopSignal.cpp)
+  stopSignal.cpp
+  structureCommand.cpp)
 target_include_directories(wetgran_dem_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(wetgran_dem_app PUBLIC wetgran_dem wetgran_coarse_graining OpenMP::OpenMP_CXX)
 

@@ -4,6 +4,7 @@
 //   check CONFIG [--print]                              validate a configuration only
 //   capillary-validation [CONFIG] --out DIR             the paper's Fig. 7 test, as CSV
 //   coarse-grain RUN [--config FILE] [--out FILE]       snapshots -> fields.h5 (off-line)
+//   structure RUN [--out FILE]                          bond-orientational order of the packing
 //   keys                                                the configuration keys (Markdown)
 // Exit status: 0 done, 1 error, 2 invalid configuration (or one larger than the memory
 // available, dem/app/memoryEstimate), 130 stopped by Ctrl-C/SIGTERM
@@ -17,6 +18,7 @@
 #include "dem/app/memoryEstimate.hpp"
 #include "dem/app/runDriver.hpp"
 #include "dem/app/stopSignal.hpp"
+#include "dem/app/structureCommand.hpp"
 #include "dem/experiments/capillaryBridge/capillaryBridgeConfig.hpp"
 #include "dem/config/configReader.hpp"
 #include "dem/config/configWriter.hpp"
@@ -34,7 +36,7 @@ struct Arguments {
 };
 
 struct Commands {
-  CLI::App *run, *resume, *check, *capillary, *coarse, *keys;
+  CLI::App *run, *resume, *check, *capillary, *coarse, *structure, *keys;
 };
 
 Commands addCommands(CLI::App& cli, Arguments& a) {
@@ -68,6 +70,10 @@ Commands addCommands(CLI::App& cli, Arguments& a) {
   c.coarse->add_option("--config", a.cgConfig, "configuration whose [averaging] and [cell] apply (default RUN/config.toml)");
   c.coarse->add_option("--out", a.cgOut, "fields file (default RUN/fields.h5)");
 
+  c.structure = cli.add_subcommand("structure", "bond-orientational order q6 of RUN's snapshots -> RUN/structure.csv");
+  c.structure->add_option("RUN", a.runFolder, "run folder")->required()->check(CLI::ExistingDirectory);
+  c.structure->add_option("--out", a.cgOut, "table file (default RUN/structure.csv)");
+
   c.keys = cli.add_subcommand("keys", "print every configuration key (docs/configuration.md)");
   return c;
 }
@@ -99,6 +105,7 @@ int dispatch(const Commands& c, const Arguments& a) {
   }
   if (*c.capillary) app::capillaryValidationCommand(a.config, a.out, std::cout);
   if (*c.coarse) app::coarseGrainRun(a.runFolder, app::CoarseGrainOptions{a.cgConfig, a.cgOut}, std::cout);
+  if (*c.structure) app::structureOfRun(a.runFolder, a.cgOut, std::cout);
   if (*c.keys) std::cout << configReferenceTable() << capillaryValidationReferenceTable();
   return 0;
 }

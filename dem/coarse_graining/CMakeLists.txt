@@ -10,7 +10,8 @@ add_library(wetgran_coarse_graining STATIC
   fields.cpp
   timeAverage.cpp
   fieldsFile.cpp
-  fieldsCompanions.cpp)
+  fieldsCompanions.cpp
+  bondOrder.cpp)
 target_include_directories(wetgran_coarse_graining PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(wetgran_coarse_graining PUBLIC wetgran_dem Eigen3::Eigen
                       PRIVATE PkgConfig::GSL)

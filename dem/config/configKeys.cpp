@@ -200,6 +200,11 @@ std::vector<KeySpec> makeKeys() {
        "f, rotation of the outer cylinder and the bottom ring r > r_s",
        &CellGeometry::rotationFrequency);
 
+  keys.push_back(choiceKey<RoughBottom>(
+      "cell.bottom", {{"random", RoughBottom::randomMonolayer}, {"hexagonal", RoughBottom::hexagonalRings}},
+      "the glued grains of the bottom: a random monolayer, or close-packed rings (before issue 10)",
+      [](RunConfig& c) -> RoughBottom& { return c.cell.bottom; }));
+
   // --- [protocol] (paper 3.5) ---------------------------------------------------------
   keys.push_back(choiceKey<FillMethod>(
       "protocol.fill", {{"lattice", FillMethod::lattice}, {"random_insertion", FillMethod::randomInsertion}},

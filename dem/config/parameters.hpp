@@ -25,6 +25,9 @@ struct MaterialParameters {
   CapillaryParameters capillary;
 };
 
+// The glued grains of the bottom (dem/experiments/splitBottom/roughBottom.hpp).
+enum class RoughBottom { randomMonolayer, hexagonalRings };
+
 // The split-bottom ring shear cell (paper Fig. 6).
 struct CellGeometry {
   double innerRadius = 14.7e-3;   // r_i [m], static inner cylinder
@@ -33,6 +36,7 @@ struct CellGeometry {
   double fillHeight = 40.0e-3;    // [m]
   Angle sectorAngle = Angle::fromDegrees(360.0);  // 360 deg = full ring; less = periodic sector
   double rotationFrequency = 0.01;  // f [Hz] of the outer cylinder and bottom ring
+  RoughBottom bottom = RoughBottom::randomMonolayer;
 };
 
 enum class FillMethod { randomInsertion, lattice };

@@ -1,6 +1,7 @@
 #pragma once
 // The engine's per-pair history in canonical form, as checkpoints store it
 // (dem/neighbour/contactHistory.hpp converts it to and from the list's arrays).
+#include <cstddef>
 #include <cstdint>
 
 #include "dem/core/vector.hpp"
@@ -26,5 +27,11 @@ struct PairHistory {
   bool bridgeIntact = false;  // capillary bridge formed and not yet ruptured (Eq. 12)
   std::uint8_t storedImage = 0;  // 0: canonical; else the frame described above
 };
+
+// A particle's contact with planar wall w is kept in the same record, with idHigh =
+// wallHistoryId(w): ids from kWallHistoryIdBase up are walls', never particles'.
+constexpr std::uint64_t kWallHistoryIdBase = ~std::uint64_t(0) - 1023;
+inline std::uint64_t wallHistoryId(std::size_t wall) { return kWallHistoryIdBase + wall; }
+inline bool isWallHistoryId(std::uint64_t id) { return id >= kWallHistoryIdBase; }
 
 }  // namespace wetgran::dem

@@ -3,6 +3,7 @@
 # capillaryBridge: the paper's two-sphere validation of the capillary law.
 target_sources(wetgran_dem PRIVATE
   splitBottom/splitBottomCell.cpp
+  splitBottom/roughBottom.cpp
   splitBottom/splitBottomRheometer.cpp
   capillaryBridge/capillaryBridgeValidation.cpp
   capillaryBridge/capillaryBridgeConfig.cpp)

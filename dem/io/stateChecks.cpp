@@ -133,7 +133,10 @@ void checkHistories(const std::string& file, const std::vector<PairHistory>& his
   for (std::size_t k = 0; k < histories.size(); ++k) {
     const PairHistory& h = histories[k];
     if (!known(h.idLow)) refuse(file, "/histories/idLow", k, "id " + std::to_string(h.idLow) + " is no particle's");
-    if (!known(h.idHigh)) refuse(file, "/histories/idHigh", k, "id " + std::to_string(h.idHigh) + " is no particle's");
+    // A particle's contact with a planar wall (the backstop under the bottom) is kept
+    // with the wall's id as idHigh (dem/core/pairHistory.hpp).
+    if (!known(h.idHigh) && !isWallHistoryId(h.idHigh))
+      refuse(file, "/histories/idHigh", k, "id " + std::to_string(h.idHigh) + " is no particle's nor a wall's");
     if (h.idLow >= h.idHigh) {
       refuse(file, "/histories/idLow", k,
              "pair (" + std::to_string(h.idLow) + ", " + std::to_string(h.idHigh) + ") is not idLow < idHigh");

@@ -28,7 +28,8 @@ void checkParticleValues(const std::string& file, const Particles& p);
 void checkInsideCell(const std::string& file, const Particles& p, const RunConfig& config);
 
 // Pair histories: finite springs, idLow < idHigh, sorted without repeats (as written),
-// and both ids those of particles in the file.
+// idLow a particle of the file, idHigh a particle of the file or a planar wall
+// (wallHistoryId, dem/core/pairHistory.hpp).
 void checkHistories(const std::string& file, const std::vector<PairHistory>& histories,
                     const Particles& p);
 

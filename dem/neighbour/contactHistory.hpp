@@ -23,8 +23,7 @@
 
 namespace wetgran::dem {
 
-constexpr std::uint64_t kWallHistoryIdBase = ~std::uint64_t(0) - 1023;
-inline std::uint64_t wallHistoryId(std::size_t wall) { return kWallHistoryIdBase + wall; }
+// wallHistoryId, kWallHistoryIdBase: dem/core/pairHistory.hpp (checkpoints store them).
 
 // History arrays aligned with a NeighbourList.
 struct PairHistoryArrays {

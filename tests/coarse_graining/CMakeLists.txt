@@ -14,3 +14,5 @@ wetgran_add_test(test_coarse_graining
 target_link_libraries(test_coarse_graining PRIVATE hdf5::hdf5)  # test_fieldsFile reads as h5py would
 # The engine's contact records across the periodic seam, deposited (issue 10, item 1).
 wetgran_add_test(test_seam_stress SOURCES test_seamStress.cpp LIBS wetgran_coarse_graining wetgran_dem)
+# Bond-orientational order q6 (issue 10 item 3): crystals against random packings.
+wetgran_add_test(test_bond_order SOURCES test_bondOrder.cpp LIBS wetgran_coarse_graining wetgran_dem)

@@ -120,6 +120,25 @@ TEST(CheckpointFile, StateAndConfigRoundTripBitForBit) {
   fs::remove_all(folder);
 }
 
+// A free particle that touches the planar backstop under the bottom has a history keyed
+// by the wall's id (dem/core/pairHistory.hpp); the checkpoint keeps it and reads it
+// back (issue 10 item 3: refused as "no particle's" id, it stopped every resume of a
+// run in which a grain had found a hole in the bottom).
+TEST(CheckpointFile, KeepsAContactWithAPlanarWall) {
+  const fs::path folder = freshFolder("wallhistory");
+  const std::string path = (folder / "checkpoint.h5").string();
+  RheometerState written = randomState(4, 0);
+  const std::uint64_t a = written.particles.id[0], b = written.particles.id[1];
+  written.histories = {PairHistory{a, b, Vec3(1e-6, 0, 0), Vec3::Zero(), Vec3::Zero(), false},
+                       PairHistory{a, wallHistoryId(0), Vec3(0, 2e-7, 0), Vec3::Zero(), Vec3::Zero(), false}};
+  io::writeCheckpoint(path, written, RunConfig{});
+  const io::Checkpoint read = io::readCheckpoint(path);
+  ASSERT_EQ(read.state.histories.size(), 2u);
+  EXPECT_EQ(read.state.histories[1].idHigh, wallHistoryId(0));
+  EXPECT_EQ(read.state.histories[1].tangentialSpring, Vec3(0, 2e-7, 0));
+  fs::remove_all(folder);
+}
+
 TEST(CheckpointFile, BadFilesAreNamed) {
   const fs::path folder = freshFolder("bad");
   const std::string good = (folder / "checkpoint.h5").string();

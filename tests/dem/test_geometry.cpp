@@ -16,7 +16,7 @@ TEST(Cell, RoughWallsSplitAtSplitRadius) {
   MaterialParameters mat;
   Particles p;
   std::uint64_t id = 0;
-  addRoughWalls(cell, mat, 10e-3, p, id);
+  addRoughWalls(cell, mat, 10e-3, 12345, p, id);
   ASSERT_GT(p.size(), 1000u);
   std::size_t bottomStatic = 0, bottomRotating = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -113,4 +113,95 @@ TEST(Cell, RadiusDistributions) {
       EXPECT_LE(hi, 1.2e-3);
     }
   }
+}
+
+namespace {
+
+// The bottom grains (z = 0) of a cell, with their images one sector either way, and
+// (if asked) whether each is static.
+std::vector<Vec3> bottomWithImages(const CellGeometry& cell, std::uint64_t seed,
+                                   std::vector<bool>* isStatic = nullptr) {
+  Particles p;
+  std::uint64_t id = 0;
+  addRoughWalls(cell, MaterialParameters{}, 5e-3, seed, p, id);
+  const double a = sectorAngle(cell);
+  std::vector<Vec3> out;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.position[i].z() != 0.0) continue;
+    const Vec3& x = p.position[i];
+    for (double t : {0.0, a, -a}) {
+      out.emplace_back(std::cos(t) * x.x() - std::sin(t) * x.y(), std::sin(t) * x.x() + std::cos(t) * x.y(), 0.0);
+      if (isStatic) isStatic->push_back(p.mobility[i] == Mobility::staticWall);
+    }
+  }
+  return out;
+}
+
+// Distance from x to the nearest of `pts` but `skip`; with `side`, only among the grains
+// on the same side of the split as pts[skip].
+double nearest(const std::vector<Vec3>& pts, const Vec3& x, std::size_t skip,
+               const std::vector<bool>* side = nullptr) {
+  double best = 1e9;
+  for (std::size_t k = 0; k < pts.size(); ++k)
+    if (k != skip && (!side || (*side)[k] == (*side)[skip])) best = std::min(best, (pts[k] - x).norm());
+  return best;
+}
+
+}  // namespace
+
+// The random bottom (issue 10 item 3) is a jammed, amorphous monolayer: no two grains
+// on one side of the split closer than d (across the seam too; the two rings that close
+// the split are sqrt(3)/2 d apart), no place left where a free grain could reach the
+// bottom plane, a covered fraction near random sequential adsorption's jamming (0.547),
+// and nearest-neighbour distances spread as in no lattice.
+TEST(Cell, RandomBottomIsAJammedAmorphousMonolayer) {
+  CellGeometry cell;  // the quick preset's narrowed cell
+  cell.splitRadius = 45e-3;
+  cell.outerRadius = 60e-3;
+  cell.sectorAngle = Angle::fromDegrees(30.0);
+  const double d = MaterialParameters{}.diameter;
+  std::vector<bool> isStatic;
+  const std::vector<Vec3> pts = bottomWithImages(cell, 7, &isStatic);
+  const std::size_t n = pts.size() / 3;  // the home-sector grain comes first of each triple
+  ASSERT_GT(n, 100u);
+  std::vector<double> nn;
+  for (std::size_t k = 0; k < pts.size(); k += 3) nn.push_back(nearest(pts, pts[k], k, &isStatic));
+  const double nnMin = *std::min_element(nn.begin(), nn.end());
+  EXPECT_GE(nnMin, d * (1.0 - 1e-12));
+  double mean = 0.0, var = 0.0;
+  for (double v : nn) mean += v / nn.size();
+  for (double v : nn) var += (v - mean) * (v - mean) / nn.size();
+  EXPECT_GT(std::sqrt(var), 0.02 * d);  // a lattice has none (the hexagonal bottom: 0)
+  const double area = 0.5 * sectorAngle(cell) *
+                      (cell.outerRadius * cell.outerRadius - cell.innerRadius * cell.innerRadius);
+  const double covered = n * M_PI * 0.25 * d * d / area;
+  EXPECT_GT(covered, 0.50);
+  EXPECT_LT(covered, 0.60);
+  // Jammed: every point of the bottom lies within ~d of a grain, so no free grain of
+  // diameter d reaches z = 0 (sampled on a fine polar grid of the sector).
+  double widestHole = 0.0;
+  for (double r = cell.innerRadius; r <= cell.outerRadius; r += 0.2e-3)
+    for (double t = 0.0; t < sectorAngle(cell); t += 0.2e-3 / r)
+      widestHole = std::max(widestHole, nearest(pts, Vec3(r * std::cos(t), r * std::sin(t), 0.0), pts.size()));
+  EXPECT_LT(widestHole, 1.015 * d);
+  // The same seed, the same bottom; another seed, another one.
+  EXPECT_EQ(bottomWithImages(cell, 7), pts);
+  EXPECT_NE(bottomWithImages(cell, 8), pts);
+}
+
+// The hexagonal bottom is still there for older results: rings sqrt(3)/2 d apart from
+// r_i + sqrt(3)/4 d on, none of the random grains between them.
+TEST(Cell, HexagonalBottomIsRingsOfTouchingGrains) {
+  CellGeometry cell;
+  cell.splitRadius = 45e-3;
+  cell.outerRadius = 60e-3;
+  cell.sectorAngle = Angle::fromDegrees(30.0);
+  cell.bottom = RoughBottom::hexagonalRings;
+  const double d = MaterialParameters{}.diameter, row = 0.5 * std::sqrt(3.0) * d;
+  const std::vector<Vec3> pts = bottomWithImages(cell, 7);
+  for (std::size_t k = 0; k < pts.size(); k += 3) {
+    const double ring = (pts[k].head<2>().norm() - cell.innerRadius - 0.5 * row) / row;
+    EXPECT_NEAR(ring, std::round(ring), 1e-9);
+  }
+  EXPECT_EQ(bottomWithImages(cell, 8), pts);  // no random numbers
 }

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <unordered_map>
 
+#include "dem/experiments/splitBottom/roughBottom.hpp"
 #include "dem/geometry/particleRadius.hpp"
 
 namespace wetgran::dem {
@@ -28,12 +29,9 @@ void appendParticle(Particles& out, std::uint64_t id, Mobility mobility, double 
   out.torque.push_back(Vec3::Zero());
 }
 
-namespace {
-
-// One ring of `n` particles at radius rho, height z, evenly spaced over the sector,
-// shifted by half a spacing on odd rings (a near-hexagonal, seam-periodic pattern).
-void addRing(double rho, double z, double alpha, double d, bool shifted, Mobility mob,
-             const MaterialParameters& mat, Particles& out, std::uint64_t& nextId) {
+void addWallRing(double rho, double z, double alpha, const MaterialParameters& mat, bool shifted,
+                 Mobility mob, Particles& out, std::uint64_t& nextId) {
+  const double d = mat.diameter;
   const int n = std::max(1, int(std::floor(alpha * rho / d)));
   const double step = alpha / n;
   for (int k = 0; k < n; ++k) {
@@ -43,23 +41,17 @@ void addRing(double rho, double z, double alpha, double d, bool shifted, Mobilit
   }
 }
 
-}  // namespace
-
 void addRoughWalls(const CellGeometry& cell, const MaterialParameters& mat, double wallHeight,
-                   Particles& out, std::uint64_t& nextId) {
-  const double d = mat.diameter;
+                   std::uint64_t seed, Particles& out, std::uint64_t& nextId) {
   const double alpha = sectorAngle(cell);
-  const double row = 0.5 * std::sqrt(3.0) * d;  // hexagonal row spacing
-  // Bottom, z = 0: rings from r_i to r_o; static inside the split radius.
-  int k = 0;
-  for (double rho = cell.innerRadius + 0.5 * row; rho < cell.outerRadius; rho += row, ++k)
-    addRing(rho, 0.0, alpha, d, k % 2 == 1,
-            rho < cell.splitRadius ? Mobility::staticWall : Mobility::rotatingWall, mat, out, nextId);
+  const double row = 0.5 * std::sqrt(3.0) * mat.diameter;  // hexagonal row spacing
+  // Bottom, z = 0 (roughBottom.hpp): static inside the split radius.
+  addRoughBottom(cell, mat, seed, out, nextId);
   // Cylinders: rings stacked from z = row up to the wall height.
-  k = 0;
+  int k = 0;
   for (double z = row; z <= wallHeight; z += row, ++k) {
-    addRing(cell.innerRadius, z, alpha, d, k % 2 == 1, Mobility::staticWall, mat, out, nextId);
-    addRing(cell.outerRadius, z, alpha, d, k % 2 == 1, Mobility::rotatingWall, mat, out, nextId);
+    addWallRing(cell.innerRadius, z, alpha, mat, k % 2 == 1, Mobility::staticWall, out, nextId);
+    addWallRing(cell.outerRadius, z, alpha, mat, k % 2 == 1, Mobility::rotatingWall, out, nextId);
   }
 }
 

@@ -2,8 +2,9 @@
 // The split-bottom ring shear cell (paper Fig. 6, section 3.5): an annulus between the
 // inner cylinder r_i and the outer cylinder r_o over a bottom split at r_s. Its walls
 // are rough: particles of the mean radius glued with their centres on the wall
-// surfaces (cylinders r = r_i and r = r_o, bottom z = 0), in rings whose spacing is at
-// most one diameter, so that no free particle can pass. The inner cylinder and the
+// surfaces (cylinders r = r_i and r = r_o, bottom z = 0): on the cylinders in rings
+// whose spacing is at most one diameter, so that no free particle can pass; on the
+// bottom a random monolayer (roughBottom.hpp). The inner cylinder and the
 // bottom r < r_s are static (Mobility::staticWall); the outer cylinder and the bottom
 // r > r_s rotate rigidly about z (Mobility::rotatingWall).
 //
@@ -20,8 +21,15 @@ namespace wetgran::dem {
 double sectorAngle(const CellGeometry& cell);
 
 // Appends the glued wall particles up to height `wallHeight`; ids from `nextId` on.
+// `seed` draws the random bottom.
 void addRoughWalls(const CellGeometry& cell, const MaterialParameters& material, double wallHeight,
-                   Particles& out, std::uint64_t& nextId);
+                   std::uint64_t seed, Particles& out, std::uint64_t& nextId);
+
+// One ring of glued particles of the mean diameter at radius rho, height z: as many as
+// fit touching over the sector, evenly spaced, shifted by half a spacing if `shifted`
+// (alternate rings so: a near-hexagonal, seam-periodic pattern).
+void addWallRing(double rho, double z, double sectorAngle, const MaterialParameters& material,
+                 bool shifted, Mobility mobility, Particles& out, std::uint64_t& nextId);
 
 // Number of free particles that fill the cell to `fillHeight` at packing fraction
 // `packing` (volume of the annulus sector between r_i + R and r_o - R).

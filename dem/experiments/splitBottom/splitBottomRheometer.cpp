@@ -61,7 +61,7 @@ Particles buildCell(const RunConfig& c, double& fillTop) {
   if (n == 0) throw std::invalid_argument("cell: no particles fit into the cell");
   // Fill first (ids 0..n-1 are the free particles), then the walls up to the fill top.
   fillTop = addFillParticles(c.cell, c.material, c.protocol, n, p, nextId);
-  addRoughWalls(c.cell, c.material, fillTop + c.material.diameter, p, nextId);
+  addRoughWalls(c.cell, c.material, fillTop + c.material.diameter, c.protocol.seed, p, nextId);
   return p;
 }
 
