@@ -13,6 +13,7 @@
 #include "dem/io/checkpointFile.hpp"
 #include "dem/io/snapshotFile.hpp"
 #include "tests/dem/smallWetCell.hpp"
+#include "tests/dem/test_two_spheres.hpp"
 
 using namespace wetgran::dem;
 
@@ -23,12 +24,7 @@ constexpr double radius = 1e-3, volume = 42e-12;
 // Two free spheres of huge mass (the bridge does not change their motion), touching with
 // a small overlap at `centre`, along x, moving apart (or together) at `speed` each.
 DemEngine pairAt(const Vec3& centre, double overlap, double speed, CapillaryLaw law) {
-  DemEngineSettings s;
-  s.gravity.setZero();
-  s.threads = 1;
-  s.timeStep = 1e-5;
-  s.capillary.law = law;
-  s.capillary.bridgeVolume = volume;
+  const DemEngineSettings s = wetgran::dem::testing::twoSphereSettings(law, volume);
   Particles p;
   for (int k = 0; k < 2; ++k) {
     const double sign = k == 0 ? -1.0 : 1.0;
@@ -44,10 +40,7 @@ DemEngine pairAt(const Vec3& centre, double overlap, double speed, CapillaryLaw 
   return DemEngine(s, std::move(p));
 }
 
-double gapOf(const DemEngine& e) {
-  const Particles& q = e.particles();
-  return (q.position[1] - q.position[0]).norm() - 2.0 * radius;
-}
+double gapOf(const DemEngine& e) { return wetgran::dem::testing::gap(e, radius); }
 
 Vec3 midpointOf(const DemEngine& e) { return 0.5 * (e.particles().position[0] + e.particles().position[1]); }
 
