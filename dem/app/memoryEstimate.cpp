@@ -39,7 +39,9 @@ std::optional<double> parseBytes(const std::string& text) {
 double estimatedParticleCount(const RunConfig& c) {
   const CellGeometry& cell = c.cell;
   const double d = c.material.diameter;
-  const double row = 0.5 * std::sqrt(3.0) * d;  // the walls' hexagonal rows (addRoughWalls)
+  // The walls' hexagonal rows (addRoughWalls); for the random bottom (about 0.70 grains
+  // per d^2 against the rings' 1.15) an upper bound.
+  const double row = 0.5 * std::sqrt(3.0) * d;
   const double angle = sectorAngle(cell);
   const double bottom = 0.5 * angle * (cell.outerRadius * cell.outerRadius - cell.innerRadius * cell.innerRadius);
   const double cylinders = angle * (cell.innerRadius + cell.outerRadius) * 2.0 * cell.fillHeight;

@@ -5,6 +5,8 @@ Reads RUN/cells.csv and RUN/shearBands.csv (docs/file-formats.md) and prints
   - mu_m of |tau| = mu_m p through the origin over the sheared zone, with its standard error,
   - the affine fit |tau| = mu_m p + c (cohesion c), with standard errors,
   - R_c and W at the free surface (highest row whose Eq. 21 fit converged),
+  - with --by-depth, mu_m through the origin of the sheared cells of each depth band
+    (issue 10 item 9: does mu fall with depth?),
 and writes RUN/validation-sheared.dat (p tau gammadot of the cells used) for gnuplot.
 The sheared zone: cells without flags whose gammadot is at least --fraction of the largest.
 Only the standard library is used.
@@ -42,6 +44,8 @@ def main():
     ap.add_argument("run", help="run folder holding cells.csv and shearBands.csv")
     ap.add_argument("--fraction", type=float, default=0.1,
                     help="sheared zone: gammadot >= fraction * max gammadot (default 0.1)")
+    ap.add_argument("--by-depth", type=float, metavar="MM", default=0.0,
+                    help="also fit mu_m per band of MM millimetres in z")
     args = ap.parse_args()
     cells = read(os.path.join(args.run, "cells.csv"))
     good = [c for c in cells if int(c["flags"]) == 0]
@@ -59,6 +63,16 @@ def main():
         mu2, e2, c, ec = affine(p, t)
         print(f"affine: mu_m = {mu2:.4f} +- {e2:.4f}, c = {c:.3f} +- {ec:.3f} Pa")
         print(f"p range {min(p):.3g} .. {max(p):.3g} Pa, mean mu = {sum(x / y for x, y in zip(t, p)) / len(p):.4f}")
+    if args.by_depth > 0:
+        h = args.by_depth * 1e-3
+        for k in range(int(max(c["z"] for c in sheared) / h) + 1):
+            band = [c for c in sheared if k * h <= c["z"] < (k + 1) * h]
+            if len(band) < 3:
+                continue
+            mu, e = through_origin([c["p"] for c in band], [c["tau"] for c in band])
+            print(f"z = {k * args.by_depth:4.0f}-{(k + 1) * args.by_depth:<4.0f} mm: mu_m = {mu:.4f} +- {e:.4f} "
+                  f"({len(band)} cells, p = {min(c['p'] for c in band):.0f}-{max(c['p'] for c in band):.0f} Pa, "
+                  f"I median {sorted(c['I'] for c in band)[len(band) // 2]:.3g})")
     with open(os.path.join(args.run, "validation-sheared.dat"), "w") as f:
         f.write("# p[Pa] tau[Pa] gammadot[1/s] r[m] z[m]\n")
         for c in sheared:

@@ -2,7 +2,7 @@
 """The table of the shear-band campaign (workflow/bandCheck.smk, docs/validation.md).
 
 For each kept run folder (cases/dem/validation/results/band/NAME/) one Markdown row:
-the run, its verdict (the shear-band verdict of the run log, else "-"), R_c and W at the
+the run, its shear-band verdict (run.log, or verdict.log of an off-line coarse-grain), R_c and W at the
 bottom and at the surface (the lowest and highest rows of shearBands.csv whose Eq. 21 fit
 converged, status 0), mu_m through the origin (fit-origin.log's flowRule.json, or the
 refusal), and the packing's order (structure.log: q6, solid-like fraction).
@@ -57,10 +57,23 @@ def mu_m(folder):
 
 
 def verdict(folder):
-    for line in open(os.path.join(folder, "run.log"), errors="replace"):
-        m = re.search(r"shear band[^:]*:\s*(.*)", line, re.IGNORECASE)
-        if m and ("verdict" in line.lower() or "no band" in line.lower() or "WARNING" in line):
-            return m.group(1).strip().rstrip(".")[:60]
+    """The shear-band verdict (docs/coarse-graining.md) the run printed, or else the one
+    an off-line `wetgran-dem coarse-grain` printed into verdict.log: its code, and for a
+    band the omega/Omega measured over the static bottom."""
+    for name in ("run.log", "verdict.log"):
+        path = os.path.join(folder, name)
+        if not os.path.exists(path):
+            continue
+        for line in open(path, errors="replace"):
+            m = re.search(r"failed experiment \(shear-band verdict (\w+)\)", line)
+            if m:
+                return f"**{m.group(1)}**"
+            m = re.search(r"shear-band verdict: (\w[\w ]*?):.*omega/Omega over the static bottom = ([-0-9.e]+)", line)
+            if m:
+                return f"{m.group(1)} (ω/Ω {float(m.group(2)):.2f})"
+            m = re.search(r"shear-band verdict: (.*)", line)
+            if m:
+                return m.group(1).split(":")[0]
     return "-"
 
 
