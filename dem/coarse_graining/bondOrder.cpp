@@ -94,12 +94,15 @@ BondOrder bondOrder(const Particles& p, const BondOrderSettings& settings) {
     for (auto& v : q[i]) v /= double(bonds[i].size());
     out.q6[i] = std::sqrt(4.0 * M_PI / (2 * kL + 1) * dot(q[i], q[i]));
   }
+  // |q_6(i)|, once per particle (each is read by all of its neighbours' bonds).
+  std::vector<double> norm(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i)
+    if (!bonds[i].empty()) norm[i] = std::sqrt(dot(q[i], q[i]));
   for (std::size_t i = 0; i < n; ++i) {
     if (bonds[i].empty()) continue;
-    const double ni = std::sqrt(dot(q[i], q[i]));
     for (std::size_t j : bonds[i]) {
-      const double nj = std::sqrt(dot(q[j], q[j]));
-      if (ni > 0.0 && nj > 0.0 && dot(q[i], q[j]) / (ni * nj) > kConnected) ++out.connectedBonds[i];
+      if (norm[i] > 0.0 && norm[j] > 0.0 && dot(q[i], q[j]) / (norm[i] * norm[j]) > kConnected)
+        ++out.connectedBonds[i];
     }
     out.solidLike[i] = out.connectedBonds[i] >= kSolidBonds;
   }
