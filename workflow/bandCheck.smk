@@ -86,13 +86,18 @@ rule fit:
     # is refused by wetgran-fit: the refusal is the result, kept in the log.
     input:
         os.path.join(RUNS, "{name}", "fields.h5"),
+    # Then the affine fit |tau| = mu_m p + c, the cohesion of the wet variants.
     output:
-        os.path.join(RUNS, "{name}", "fit-origin.log"),
+        origin=os.path.join(RUNS, "{name}", "fit-origin.log"),
+        affine=os.path.join(RUNS, "{name}", "fit-affine.log"),
     params:
         out=lambda w: os.path.join(RUNS, w.name, "fit-origin"),
+        affine=lambda w: os.path.join(RUNS, w.name, "fit-affine"),
     shell:
         "{BIN}/wetgran-fit friction {input} -o {params.out} --min-strain-rate-fraction 0.1 "
-        "--fix-cohesion 0 > {output} 2>&1 || echo 'wetgran-fit: refused (exit status '$?')' >> {output}"
+        "--fix-cohesion 0 > {output.origin} 2>&1 || echo 'wetgran-fit: refused (exit status '$?')' >> {output.origin}; "
+        "{BIN}/wetgran-fit friction {input} -o {params.affine} --min-strain-rate-fraction 0.1 "
+        "> {output.affine} 2>&1 || echo 'wetgran-fit: refused (exit status '$?')' >> {output.affine}"
 
 
 rule keep:
@@ -100,6 +105,7 @@ rule keep:
         fields=os.path.join(RUNS, "{name}", "fields.h5"),
         structure=os.path.join(RUNS, "{name}", "structure.csv"),
         fit=os.path.join(RUNS, "{name}", "fit-origin.log"),
+        affine=os.path.join(RUNS, "{name}", "fit-affine.log"),
     output:
         directory(os.path.join(KEEP, "{name}")),
     params:
@@ -107,7 +113,7 @@ rule keep:
     shell:
         "mkdir -p {output} && cd {params.folder} && "
         "cp config.toml run.log fields.h5 fields.xdmf cells.csv shearBands.csv structure.csv "
-        "structure.log fit-origin.log {output}/ && {{ cp fit-origin/flowRule.json {output}/ 2>/dev/null || true; }} && {BIN}/wetgran-dem --version > {output}/version"
+        "structure.log fit-origin.log fit-affine.log {output}/ && {{ cp fit-origin/flowRule.json {output}/ 2>/dev/null || true; }} && {BIN}/wetgran-dem --version > {output}/version"
 
 
 rule table:
