@@ -3,6 +3,7 @@
 target_sources(wetgran_dem PRIVATE
   demEngine.cpp
   engineSetUp.cpp
+  listFrame.cpp
   particleOrder.cpp
   wallContacts.cpp
   threadRanges.cpp

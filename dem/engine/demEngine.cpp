@@ -13,6 +13,7 @@
 #include "dem/engine/contactRecords.hpp"
 #include "dem/engine/engineSetUp.hpp"
 #include "dem/engine/forceSums.hpp"
+#include "dem/engine/listFrame.hpp"
 #include "dem/engine/particleOrder.hpp"
 #include "dem/engine/threadRanges.hpp"
 #include "dem/engine/wallContacts.hpp"
@@ -38,8 +39,22 @@ struct DemEngine::Impl {
   PairHistoryArrays hist;
   WallContactList wallList;
   std::vector<Vec3> reference;  // positions at the last rebuild
+  ListFrame frame;              // where the displacement test is done (listFrame.hpp)
+  std::int64_t stepsSinceRebuild = 0;
   std::int64_t stepsSinceResort = 0;
   std::size_t rebuilds = 0;
+
+  // A rebuild's working state, shared by the threads of the step's region.
+  struct Rebuild {
+    bool resort = false;
+    std::vector<PairHistory> records;  // across a re-sort: the id-keyed records
+    std::vector<std::uint8_t> wrapCode;  // per slot
+    std::unique_ptr<NeighbourSearch> search;
+    std::vector<NeighbourList> pieces;   // per thread
+    NeighbourList oldList;
+    PairHistoryArrays oldHist;
+    WallContactList oldWalls;
+  } work;
 
   ThreadRanges ranges;
   ForceSums sums;
@@ -64,8 +79,7 @@ struct DemEngine::Impl {
     checkPeriodic(s.periodic, p, listingCutOff(p, extraRange, s.skin));
   }
 
-  // Builds the list from `reference` (which must equal the positions at the rebuild).
-  void buildFromReference(const std::vector<PairHistory>& records) {
+  NeighbourSearchInput searchInput() const {
     NeighbourSearchInput in;
     in.positions = &reference;
     in.radius = &p.radius;
@@ -73,33 +87,89 @@ struct DemEngine::Impl {
     in.periodic = s.periodic;
     in.extraRange = extraRange;
     in.skin = s.skin;
-    list = buildNeighbourList(in);
+    return in;
+  }
+
+  // Builds the list from `reference` (which must equal the positions at the rebuild).
+  void buildFromReference(const std::vector<PairHistory>& records) {
+    list = buildNeighbourList(searchInput());
     wallList = findWallContacts(p, reference, s.walls, s.skin);
     distributeHistories(records, list, hist, wallList, p.id, images, withRolling, withTorsion);
     ranges = balancedRanges(list, wallList, p.size(), nThreads);
     ++rebuilds;
   }
 
-  void rebuild(bool forceResort) {
-    std::vector<PairHistory> records;
-    harvestHistories(list, hist, wallList, p.id, images, records);
-    std::vector<std::uint64_t> ids;
-    std::vector<std::uint8_t> codes;
-    wrapIntoHomeCell(p, s.periodic, images, ids, codes);
-    rotateWrappedHistories(records, ids, codes, images);
-    if (forceResort || (s.resortInterval > 0 && stepsSinceResort >= s.resortInterval)) {
-      sortIntoCellOrder(p, listingCutOff(p, extraRange, s.skin));
-      stepsSinceResort = 0;
+  // A list rebuild by all `nt` threads of the caller's region (or by the caller alone,
+  // outside one): wrap, perhaps re-sort, and the cell sort by one thread; the pair
+  // search and the carrying over of the springs by rows, shared. The list and springs
+  // are those of a serial rebuild, whatever the number of threads. Without a re-sort the
+  // slots stay, and the springs are carried row by row (carryHistories); across a
+  // re-sort they go through the id-keyed records.
+  void rebuildInRegion(bool forceResort, int tid, int nt) {
+    Rebuild& w = work;
+#pragma omp single
+    {
+      w.resort = forceResort || (s.resortInterval > 0 && stepsSinceResort >= s.resortInterval);
+      w.records.clear();
+      if (w.resort) harvestHistories(list, hist, wallList, p.id, images, w.records);
+      std::vector<std::uint64_t> ids;
+      std::vector<std::uint8_t> codes;
+      wrapIntoHomeCell(p, s.periodic, images, ids, codes, &w.wrapCode);
+      if (w.resort) {
+        rotateWrappedHistories(w.records, ids, codes, images);
+        sortIntoCellOrder(p, listingCutOff(p, extraRange, s.skin));
+        stepsSinceResort = 0;
+      }
+      reference = p.position;
+      stepsSinceRebuild = 0;
+      w.search = std::make_unique<NeighbourSearch>(searchInput());
+      w.pieces.resize(std::size_t(nt));
     }
-    reference = p.position;
-    buildFromReference(records);
+    const std::size_t n = p.size();
+    const std::size_t lo = n * std::size_t(tid) / std::size_t(nt), hi = n * std::size_t(tid + 1) / std::size_t(nt);
+    w.search->searchRows(lo, hi, w.pieces[std::size_t(tid)]);
+#pragma omp barrier
+#pragma omp single
+    {
+      std::swap(list, w.oldList);
+      joinRows(w.pieces, list);
+      std::swap(hist, w.oldHist);
+      std::swap(wallList, w.oldWalls);
+      wallList = findWallContacts(p, reference, s.walls, s.skin);
+      if (w.resort) {
+        distributeHistories(w.records, list, hist, wallList, p.id, images, withRolling, withTorsion);
+      } else {
+        hist.resize(list.size(), withRolling, withTorsion);
+        carryWallHistories(w.oldWalls, wallList, w.wrapCode, images);
+      }
+      ranges = balancedRanges(list, wallList, p.size(), nThreads);
+      ++rebuilds;
+    }
+    if (!w.resort) {
+      CarryInput c;
+      c.oldList = &w.oldList;
+      c.oldHistories = &w.oldHist;
+      c.newList = &list;
+      c.id = &p.id;
+      c.wrapCode = &w.wrapCode;
+      c.images = &images;
+      carryHistories(c, lo, hi, hist);
+#pragma omp barrier
+    }
   }
 
-  // Whether a particle of slots [lo, hi) has moved more than skin/2 since the rebuild.
-  bool movedBeyondHalfSkin(std::size_t lo, std::size_t hi) const {
+  void rebuild(bool forceResort) { rebuildInRegion(forceResort, 0, 1); }
+
+  // Whether a particle of slots [lo, hi) has moved more than skin/2 since the rebuild,
+  // in the frame that has moved by `m` since then.
+  bool movedBeyondHalfSkin(std::size_t lo, std::size_t hi, const FrameMotion& m) const {
     const double lim = 0.25 * s.skin * s.skin;  // (skin/2)^2
     bool moved = false;
-    for (std::size_t i = lo; i < hi; ++i) moved |= (p.position[i] - reference[i]).squaredNorm() > lim;
+    if (!m.moves) {
+      for (std::size_t i = lo; i < hi; ++i) moved |= (p.position[i] - reference[i]).squaredNorm() > lim;
+    } else {
+      for (std::size_t i = lo; i < hi; ++i) moved |= (p.position[i] - m.apply(reference[i])).squaredNorm() > lim;
+    }
     return moved;
   }
 
@@ -133,20 +203,20 @@ struct DemEngine::Impl {
   void step() {
     const WallMotion motion = s.wallMotion;
     moved.assign(nThreads, 0);
+    ++stepsSinceRebuild;
+    const FrameMotion frameMotion = frame.after(stepsSinceRebuild, dt);
     const ForceSumsInput in = forceInput();  // points at the members, valid across a rebuild
 #pragma omp parallel num_threads(nThreads)
     {
       const int nt = omp_get_num_threads(), tid = omp_get_thread_num();
       for (int t = tid; t < nThreads; t += nt) {
         kickDrift(p, ranges.particles[t], ranges.particles[t + 1], dt, motion);
-        moved[t] = movedBeyondHalfSkin(ranges.particles[t], ranges.particles[t + 1]);
+        moved[t] = movedBeyondHalfSkin(ranges.particles[t], ranges.particles[t + 1], frameMotion);
       }
 #pragma omp barrier
       // Every thread reads the same flags, so all take the same branch.
-      if (std::find(moved.begin(), moved.end(), 1) != moved.end()) {
-#pragma omp single
-        rebuild(false);  // ends with a barrier: the new ranges are seen by all
-      }
+      if (std::find(moved.begin(), moved.end(), 1) != moved.end())
+        rebuildInRegion(false, tid, nt);  // ends with a barrier: the new ranges are seen by all
       sums.computeInRegion(p, in, tid, nt);
       for (int t = tid; t < nThreads; t += nt) kick(p, ranges.particles[t], ranges.particles[t + 1], dt);
     }
@@ -156,6 +226,8 @@ struct DemEngine::Impl {
     // The forces, and the bridge states with them, are those of the positions at the new time.
     if (recordBridgeEvents) sums.takeBridgeEvents(time, bridgeEvents);
   }
+
+  void chooseFrame() { frame = s.movingListFrame ? chooseListFrame(s.wallMotion, p, s.walls) : ListFrame(); }
 
   void setKinematics() {
     for (std::size_t i = 0; i < p.size(); ++i)
@@ -169,6 +241,7 @@ DemEngine::DemEngine(const DemEngineSettings& settings, Particles particles) : i
   impl_->p = std::move(particles);
   impl_->setUp();
   impl_->setKinematics();
+  impl_->chooseFrame();
   impl_->ranges = singleRange(impl_->p.size(), impl_->nThreads);
   impl_->rebuild(true);
   impl_->computeForces();
@@ -182,8 +255,10 @@ DemEngine::DemEngine(const DemEngineSettings& settings, Particles particles,
   impl_->setUp();
   if (list.reference.size() != impl_->p.size())
     throw std::invalid_argument("DemEngine: the list state does not match the particles");
+  impl_->chooseFrame();
   impl_->reference = list.reference;
   impl_->stepsSinceResort = list.stepsSinceResort;
+  impl_->stepsSinceRebuild = list.stepsSinceRebuild;
   impl_->buildFromReference(histories);
   impl_->rebuilds = 0;
 }
@@ -203,6 +278,7 @@ Particles& DemEngine::mutableParticles() { return impl_->p; }
 void DemEngine::setWallMotion(const WallMotion& motion) {
   impl_->s.wallMotion = motion;
   impl_->setKinematics();
+  impl_->chooseFrame();
 }
 const WallMotion& DemEngine::wallMotion() const { return impl_->s.wallMotion; }
 void DemEngine::setLidVelocity(double velocity) { impl_->s.wallMotion.lidVelocity = velocity; }
@@ -259,6 +335,7 @@ DemListState DemEngine::listState() const {
   DemListState s;
   s.reference = impl_->reference;
   s.stepsSinceResort = impl_->stepsSinceResort;
+  s.stepsSinceRebuild = impl_->stepsSinceRebuild;
   return s;
 }
 

@@ -35,6 +35,9 @@ struct DemEngineSettings {
   int resortInterval = 1000;  // steps; particles re-sorted in cell order at the first
                               // list rebuild after this many steps (0 = never)
   int threads = 0;          // 0 = omp_get_max_threads()
+  // The list's displacement test in a frame that moves with the walls
+  // (dem/engine/listFrame.hpp); off: in the lab frame, as before (the benchmark's baseline).
+  bool movingListFrame = true;
   PeriodicBoundary periodic;
   std::vector<PlanarWall> walls;
   WallMotion wallMotion;    // motion of the Mobility::rotatingWall particles
@@ -44,6 +47,10 @@ struct DemEngineSettings {
 struct DemListState {
   std::vector<Vec3> reference;  // positions at the last rebuild, slot order
   std::int64_t stepsSinceResort = 0;
+  // Steps since the last rebuild: how far the frame of the displacement test has moved
+  // (dem/engine/listFrame.hpp). 0 from a checkpoint written before it was stored: still
+  // a valid test, only not the uninterrupted run's decisions.
+  std::int64_t stepsSinceRebuild = 0;
 };
 
 class DemEngine {

@@ -16,11 +16,14 @@ void permute(std::vector<T>& a, const std::vector<std::uint32_t>& perm) {
 }  // namespace
 
 void wrapIntoHomeCell(Particles& p, const PeriodicBoundary& periodic, const ImageTable& images,
-                      std::vector<std::uint64_t>& ids, std::vector<std::uint8_t>& codes) {
+                      std::vector<std::uint64_t>& ids, std::vector<std::uint8_t>& codes,
+                      std::vector<std::uint8_t>* slotCodes) {
+  if (slotCodes) slotCodes->assign(p.size(), 0);
   if (periodic.kind == PeriodicKind::none) return;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const int c = homeImage(periodic, p.position[i]);
     if (c == 0) continue;
+    if (slotCodes) (*slotCodes)[i] = std::uint8_t(c);
     p.position[i] = images.position(p.position[i], c);
     p.velocity[i] = images.vector(p.velocity[i], c);
     p.angularVelocity[i] = images.vector(p.angularVelocity[i], c);

@@ -88,6 +88,7 @@ void writeCheckpoint(const std::string& path, const RheometerState& state, const
     file.setAttribute("/state", "phaseStartTime", state.phaseStartTime);
     file.setAttribute("/state", "wallAngle", state.wallAngle);
     file.setAttribute("/state", "stepsSinceResort", state.stepsSinceResort);
+    file.setAttribute("/state", "stepsSinceRebuild", state.stepsSinceRebuild);
     // Fill phase only: with it a resumed fill needs not re-draw the fill to learn it.
     if (state.fillDuration > 0.0) file.setAttribute("/state", "fillDuration", state.fillDuration);
     // The confining lid's state (a run with a lid; confiningLid.hpp).
@@ -161,6 +162,13 @@ Checkpoint readCheckpoint(const std::string& path) {
   s.wallAngle = file.doubleAttribute("/state", "wallAngle");
   s.stepsSinceResort = file.integerAttribute("/state", "stepsSinceResort");
   s.neighbourReference = file.readVec3("/state/neighbourReference");
+  // Absent from checkpoints written before the list's moving frame (dem/engine/listFrame.hpp).
+  if (file.hasAttribute("/state", "stepsSinceRebuild")) {
+    s.stepsSinceRebuild = file.integerAttribute("/state", "stepsSinceRebuild");
+    if (s.stepsSinceRebuild < 0)
+      throw std::runtime_error(path + ": /state attribute 'stepsSinceRebuild' is negative (" +
+                               std::to_string(s.stepsSinceRebuild) + "), expected >= 0");
+  }
   if (file.hasAttribute("/state", "fillDuration")) {
     s.fillDuration = file.doubleAttribute("/state", "fillDuration");
     if (!(s.fillDuration > 0.0) || !std::isfinite(s.fillDuration)) {

@@ -63,6 +63,32 @@ void distributeHistories(const std::vector<PairHistory>& records, const Neighbou
                          const std::vector<std::uint64_t>& id, const ImageTable& images,
                          bool withRolling, bool withTorsion);
 
+// Between two rebuilds without a re-sort the particles keep their slots, so the pairs
+// of row i of the new list are found in row i of the old one: the springs are carried
+// over without the id-keyed records of harvest and distribute, row by row (rows
+// [rowLo, rowHi) by any thread; `h` sized to the new list beforehand). A pair whose
+// particle was wrapped into the home cell goes through the canonical form, exactly as
+// harvestHistories, rotateWrappedHistories and distributeHistories would take it.
+struct CarryInput {
+  const NeighbourList* oldList = nullptr;
+  const PairHistoryArrays* oldHistories = nullptr;
+  const NeighbourList* newList = nullptr;
+  const std::vector<std::uint64_t>* id = nullptr;
+  const std::vector<std::uint8_t>* wrapCode = nullptr;  // per slot: image code of the wrap, 0 = none
+  const ImageTable* images = nullptr;
+};
+void carryHistories(const CarryInput& in, std::size_t rowLo, std::size_t rowHi, PairHistoryArrays& h);
+// The same for the wall contacts (global frame; a wrapped particle's spring is rotated).
+void carryWallHistories(const WallContactList& from, WallContactList& to,
+                        const std::vector<std::uint8_t>& wrapCode, const ImageTable& images);
+
+// One pair of the list as a record (false: nothing to keep), and a record into entry k.
+bool harvestPair(const NeighbourList& list, const PairHistoryArrays& h, std::size_t k,
+                 const std::vector<std::uint64_t>& id, const ImageTable& images,
+                 HistoryFrame frame, PairHistory& r);
+void placePair(PairHistory r, const NeighbourList& list, std::size_t k,
+               const std::vector<std::uint64_t>& id, const ImageTable& images, PairHistoryArrays& h);
+
 // Brings a record kept as listed into the canonical form (no-op for canonical ones).
 void canonicalize(PairHistory& r, const ImageTable& images);
 

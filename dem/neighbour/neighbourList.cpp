@@ -7,8 +7,6 @@
 
 namespace wetgran::dem {
 
-namespace {
-
 // A dense grid of cells over a bounding box; entries sorted by cell (counting sort,
 // stable, so the order inside a cell is the order of insertion).
 struct CellGrid {
@@ -44,61 +42,69 @@ struct CellGrid {
   }
 };
 
-}  // namespace
-
-NeighbourList buildNeighbourList(const NeighbourSearchInput& in) {
+NeighbourSearch::NeighbourSearch(const NeighbourSearchInput& in) : in_(in) {
   const auto& x = *in.positions;
   const auto& rad = *in.radius;
-  const auto& mob = *in.mobility;
   const std::size_t n = x.size();
   const double rMax = n ? *std::max_element(rad.begin(), rad.end()) : 0.0;
   const double cut = 2.0 * rMax + in.extraRange + in.skin;  // largest listed centre distance
   const ImageTable images(in.periodic);
 
   // Entries: every particle, plus images of those within `cut` of a seam face.
-  std::vector<Vec3> pts(x.begin(), x.end());
-  std::vector<std::uint32_t> who(n);
-  std::vector<std::uint8_t> code(n, 0);
-  std::iota(who.begin(), who.end(), 0u);
+  pts_.assign(x.begin(), x.end());
+  who_.resize(n);
+  code_.assign(n, 0);
+  std::iota(who_.begin(), who_.end(), 0u);
   if (in.periodic.kind != PeriodicKind::none) {
     for (std::size_t i = 0; i < n; ++i) {
       // Near the lower face: its image one period up (+) lands beyond the upper face.
       if (distanceToSeam(in.periodic, x[i], 0) < cut) {
-        pts.push_back(images.position(x[i], 1));
-        who.push_back(std::uint32_t(i));
-        code.push_back(1);
+        pts_.push_back(images.position(x[i], 1));
+        who_.push_back(std::uint32_t(i));
+        code_.push_back(1);
       }
       if (distanceToSeam(in.periodic, x[i], 1) < cut) {
-        pts.push_back(images.position(x[i], 2));
-        who.push_back(std::uint32_t(i));
-        code.push_back(2);
+        pts_.push_back(images.position(x[i], 2));
+        who_.push_back(std::uint32_t(i));
+        code_.push_back(2);
       }
     }
   }
 
-  CellGrid grid;
-  grid.setUp(pts, cut);
+  grid_ = std::make_unique<CellGrid>();
+  grid_->setUp(pts_, cut);
+  const CellGrid& grid = *grid_;
   const std::size_t ncell = std::size_t(grid.nx) * grid.ny * grid.nz;
-  std::vector<std::uint32_t> count(ncell + 1, 0);
-  std::vector<std::size_t> cellOf(pts.size());
-  for (std::size_t e = 0; e < pts.size(); ++e) {
-    cellOf[e] = grid.cell(pts[e]);
-    ++count[cellOf[e] + 1];
+  cellStart_.assign(ncell + 1, 0);
+  std::vector<std::size_t> cellOf(pts_.size());
+  for (std::size_t e = 0; e < pts_.size(); ++e) {
+    cellOf[e] = grid.cell(pts_[e]);
+    ++cellStart_[cellOf[e] + 1];
   }
-  for (std::size_t c = 0; c < ncell; ++c) count[c + 1] += count[c];
-  std::vector<std::uint32_t> sorted(pts.size());
-  {
-    std::vector<std::uint32_t> fill(count.begin(), count.end() - 1);
-    for (std::size_t e = 0; e < pts.size(); ++e) sorted[fill[cellOf[e]]++] = std::uint32_t(e);
-  }
+  for (std::size_t c = 0; c < ncell; ++c) cellStart_[c + 1] += cellStart_[c];
+  sorted_.resize(pts_.size());
+  std::vector<std::uint32_t> fill(cellStart_.begin(), cellStart_.end() - 1);
+  for (std::size_t e = 0; e < pts_.size(); ++e) sorted_[fill[cellOf[e]]++] = std::uint32_t(e);
+}
 
-  NeighbourList list;
-  list.rowStart.assign(n + 1, 0);
-  list.first.reserve(8 * n);
-  list.second.reserve(8 * n);
-  list.image.reserve(8 * n);
-  for (std::size_t i = 0; i < n; ++i) {
-    list.rowStart[i] = list.first.size();
+NeighbourSearch::~NeighbourSearch() = default;
+
+std::size_t NeighbourSearch::particleCount() const { return in_.positions->size(); }
+
+void NeighbourSearch::searchRows(std::size_t lo, std::size_t hi, NeighbourList& rows) const {
+  const auto& x = *in_.positions;
+  const auto& rad = *in_.radius;
+  const auto& mob = *in_.mobility;
+  const CellGrid& grid = *grid_;
+  rows.first.clear();
+  rows.second.clear();
+  rows.image.clear();
+  rows.rowStart.assign(hi - lo + 1, 0);
+  rows.first.reserve(8 * (hi - lo));
+  rows.second.reserve(8 * (hi - lo));
+  rows.image.reserve(8 * (hi - lo));
+  for (std::size_t i = lo; i < hi; ++i) {
+    rows.rowStart[i - lo] = rows.first.size();
     const Vec3& xi = x[i];
     const int ix = grid.cx(xi.x()), iy = grid.cy(xi.y()), iz = grid.cz(xi.z());
     for (int dz = -1; dz <= 1; ++dz) {
@@ -111,22 +117,51 @@ NeighbourList buildNeighbourList(const NeighbourSearchInput& in) {
           const int kx = ix + dx;
           if (kx < 0 || kx >= grid.nx) continue;
           const std::size_t c = (std::size_t(kz) * grid.ny + ky) * grid.nx + kx;
-          for (std::uint32_t s = count[c]; s < count[c + 1]; ++s) {
-            const std::uint32_t e = sorted[s];
-            const std::uint32_t j = who[e];
+          for (std::uint32_t s = cellStart_[c]; s < cellStart_[c + 1]; ++s) {
+            const std::uint32_t e = sorted_[s];
+            const std::uint32_t j = who_[e];
             if (j <= i) continue;  // half list; the seam pair is found from its lower slot
             if (mob[i] != Mobility::free && mob[j] != Mobility::free) continue;
-            const double range = rad[i] + rad[j] + in.extraRange + in.skin;
-            if ((pts[e] - xi).squaredNorm() >= range * range) continue;
-            list.first.push_back(std::uint32_t(i));
-            list.second.push_back(j);
-            list.image.push_back(code[e]);
+            const double range = rad[i] + rad[j] + in_.extraRange + in_.skin;
+            if ((pts_[e] - xi).squaredNorm() >= range * range) continue;
+            rows.first.push_back(std::uint32_t(i));
+            rows.second.push_back(j);
+            rows.image.push_back(code_[e]);
           }
         }
       }
     }
   }
-  list.rowStart[n] = list.first.size();
+  rows.rowStart[hi - lo] = rows.first.size();
+}
+
+void joinRows(const std::vector<NeighbourList>& parts, NeighbourList& list) {
+  std::size_t pairs = 0, rowCount = 0;
+  for (const NeighbourList& part : parts) {
+    pairs += part.size();
+    rowCount += part.rowStart.size() - 1;
+  }
+  list.first.resize(pairs);
+  list.second.resize(pairs);
+  list.image.resize(pairs);
+  list.rowStart.resize(rowCount + 1);
+  std::size_t k = 0, row = 0;
+  for (const NeighbourList& part : parts) {
+    std::copy(part.first.begin(), part.first.end(), list.first.begin() + std::ptrdiff_t(k));
+    std::copy(part.second.begin(), part.second.end(), list.second.begin() + std::ptrdiff_t(k));
+    std::copy(part.image.begin(), part.image.end(), list.image.begin() + std::ptrdiff_t(k));
+    for (std::size_t r = 0; r + 1 < part.rowStart.size(); ++r) list.rowStart[row++] = k + part.rowStart[r];
+    k += part.size();
+  }
+  list.rowStart[rowCount] = k;
+}
+
+NeighbourList buildNeighbourList(const NeighbourSearchInput& in) {
+  const NeighbourSearch search(in);
+  std::vector<NeighbourList> parts(1);
+  search.searchRows(0, search.particleCount(), parts[0]);
+  NeighbourList list;
+  joinRows(parts, list);
   return list;
 }
 

@@ -14,6 +14,7 @@
 // interleaving), so a resumed run rebuilds the same list from the same reference
 // positions.
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "dem/core/particles.hpp"
@@ -40,6 +41,34 @@ struct NeighbourSearchInput {
 };
 
 NeighbourList buildNeighbourList(const NeighbourSearchInput& in);
+
+struct CellGrid;
+
+// The same search in pieces, so that threads can share it: the constructor sorts the
+// particles (and the images near the seams) into cells, serially; searchRows then lists
+// the pairs of rows [lo, hi) (any thread, read only), and joinRows puts the pieces of
+// consecutive row ranges together. The result is the same list as buildNeighbourList's
+// for any split into pieces. The input's arrays must outlive the search.
+class NeighbourSearch {
+ public:
+  explicit NeighbourSearch(const NeighbourSearchInput& in);
+  ~NeighbourSearch();
+  std::size_t particleCount() const;
+  // Pairs of rows [lo, hi) into `rows` (its rowStart relative to the piece, hi - lo + 1 entries).
+  void searchRows(std::size_t lo, std::size_t hi, NeighbourList& rows) const;
+
+ private:
+  NeighbourSearchInput in_;
+  std::vector<Vec3> pts_;             // particles, then images near the seams
+  std::vector<std::uint32_t> who_;    // slot of each entry
+  std::vector<std::uint8_t> code_;    // image code of each entry
+  std::unique_ptr<CellGrid> grid_;
+  std::vector<std::uint32_t> cellStart_;
+  std::vector<std::uint32_t> sorted_;  // entries in cell order
+};
+
+// Pieces of consecutive row ranges, in order, into one list.
+void joinRows(const std::vector<NeighbourList>& parts, NeighbourList& list);
 
 // A permutation that puts particles in linked-cell order (z, then y, then x cells of
 // the given size; ties by current slot), for cache locality of the force loop.

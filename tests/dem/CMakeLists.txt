@@ -39,3 +39,4 @@ target_compile_definitions(test_check_run PRIVATE WETGRAN_DEM_EXE="$<TARGET_FILE
 wetgran_add_test(test_run_limits SOURCES test_run_limits.cpp LIBS wetgran_dem_app)
 add_dependencies(test_run_limits wetgran-dem)
 target_compile_definitions(test_run_limits PRIVATE WETGRAN_DEM_EXE="$<TARGET_FILE:wetgran-dem>")
+wetgran_add_test(test_neighbour_rebuild SOURCES test_neighbour_rebuild.cpp LIBS wetgran_dem)

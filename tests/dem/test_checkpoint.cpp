@@ -55,6 +55,7 @@ RheometerState randomState(std::size_t n, std::size_t pairs) {
     s.neighbourReference.push_back(vec());
   }
   s.stepsSinceResort = 417;
+  s.stepsSinceRebuild = 83;
   for (std::size_t k = 0; k < pairs; ++k) {
     const std::size_t low = k / 3, high = low + 1 + k % 3;  // (idLow, idHigh) ascending
     s.histories.push_back(PairHistory{p.id[low % n], p.id[high % n], vec(), vec(), vec(), k % 2 == 0});
@@ -93,6 +94,7 @@ TEST(CheckpointFile, StateAndConfigRoundTripBitForBit) {
   EXPECT_EQ(s.phaseStartTime, written.phaseStartTime);
   EXPECT_EQ(s.wallAngle, written.wallAngle);
   EXPECT_EQ(s.stepsSinceResort, written.stepsSinceResort);
+  EXPECT_EQ(s.stepsSinceRebuild, written.stepsSinceRebuild);
   expectSame(s.neighbourReference, written.neighbourReference, "neighbourReference");
   const Particles& a = s.particles;
   const Particles& b = written.particles;

@@ -71,6 +71,7 @@ void expectSameState(const RheometerState& a, const RheometerState& b) {
   EXPECT_EQ(a.time, b.time);
   EXPECT_EQ(a.wallAngle, b.wallAngle);
   EXPECT_EQ(a.stepsSinceResort, b.stepsSinceResort);
+  EXPECT_EQ(a.stepsSinceRebuild, b.stepsSinceRebuild);
   ASSERT_EQ(a.particles.size(), b.particles.size());
   std::size_t differing = 0;
   for (std::size_t k = 0; k < a.particles.size(); ++k) {

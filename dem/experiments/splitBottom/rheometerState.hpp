@@ -35,6 +35,7 @@ struct RheometerState {
   // sums keep their order and the continuation is bit-identical.
   std::vector<Vec3> neighbourReference;
   std::int64_t stepsSinceResort = 0;
+  std::int64_t stepsSinceRebuild = 0;  // the frame of the list's displacement test
   // The liquid-bridge events recorded since the last snapshot file (recorded: recording
   // is on; since: that file's time), which no file holds yet: a resumed run puts them
   // into its next snapshot, so no event is lost or counted twice. Counting only; the

@@ -210,6 +210,7 @@ SplitBottomRheometer::SplitBottomRheometer(const RunConfig& config, const Rheome
   DemListState list;
   list.reference = state.neighbourReference;
   list.stepsSinceResort = state.stepsSinceResort;
+  list.stepsSinceRebuild = state.stepsSinceRebuild;
   impl_->dem.reset(new DemEngine(s, state.particles, state.histories, list));
   impl_->dem->setTime(state.time);
   impl_->dem->setStepCount(state.step);
@@ -291,6 +292,7 @@ RheometerState SplitBottomRheometer::captureState() const {
   const DemListState list = impl_->dem->listState();
   s.neighbourReference = list.reference;
   s.stepsSinceResort = list.stepsSinceResort;
+  s.stepsSinceRebuild = list.stepsSinceRebuild;
   s.lid = impl_->lidState;
   s.bridgeEvents.recorded = impl_->dem->bridgeEventRecording();
   if (s.bridgeEvents.recorded) {
