@@ -81,4 +81,7 @@ endif()
 
 if(WETGRAN_BUILD_BENCH)
   add_subdirectory(bench)
+  if(WETGRAN_BUILD_TESTS)
+    add_subdirectory(tests/bench)  # after bench/: it tests wetgran_bench
+  endif()
 endif()

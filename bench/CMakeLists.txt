@@ -9,8 +9,9 @@ add_library(wetgran_bench STATIC
   peerInput.cpp
   peerSlab.cpp
   presetBenchmark.cpp
+  projection.cpp
   slabSettle.cpp)
-target_link_libraries(wetgran_bench PUBLIC wetgran_dem)
+target_link_libraries(wetgran_bench PUBLIC wetgran_dem wetgran_dem_app wetgran_coarse_graining)
 # The instruction set the benchmark reports is the one its own translation units were
 # compiled for; the global compile options (CMakeLists.txt, WETGRAN_NATIVE_BUILD) give
 # the library the same. The force kernel reports its own run-time choice.

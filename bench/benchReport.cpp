@@ -100,6 +100,18 @@ void printRatios(std::ostream& out, const std::vector<ThroughputRow>& rows,
   }
 }
 
+void printWetOverDry(std::ostream& out, const std::vector<ThroughputRow>& rows, const std::string& wet,
+                     const std::string& dry, const std::vector<int>& threads) {
+  for (int t : threads) {
+    const ThroughputRow* w = findRow(rows, wet, "wetgran", t);
+    const ThroughputRow* d = findRow(rows, dry, "wetgran", t);
+    if (w && d)
+      out << "  wetgran " << wet << " / " << dry << " at " << t << (t == 1 ? " thread" : " threads")
+          << ": " << format("%.2f", d->particleStepsPerSecond() / w->particleStepsPerSecond())
+          << "x the time per particle-step\n";
+  }
+}
+
 double contactsPerFreeParticle(const std::vector<dem::Mobility>& mobility,
                                const std::vector<dem::ContactRecord>& contacts) {
   std::size_t ends = 0;

@@ -65,6 +65,10 @@ void printThroughputTable(std::ostream& out, const std::vector<ThroughputRow>& r
 
 // "wetgran/LIGGGHTS at 1 thread: 3.1x" (by wall clock, and by CPU time at 1 thread) and
 // "speed-up 1 -> 2 threads" lines.
+// wetgran's wet system against its dry one at each thread count (both of this run).
+void printWetOverDry(std::ostream& out, const std::vector<ThroughputRow>& rows, const std::string& wet,
+                     const std::string& dry, const std::vector<int>& threads);
+
 void printRatios(std::ostream& out, const std::vector<ThroughputRow>& rows,
                  const std::string& system, const std::vector<int>& threads);
 

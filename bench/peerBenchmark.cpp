@@ -18,7 +18,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char* kSystem = "peer slab";
 const char* kSettledData = "settled_10000.data";  // what in.settle writes and in.bench reads
 
 // Where the benchmark starts each timed run: the sheared state after npre steps.
@@ -64,7 +63,8 @@ std::string settlePacking(const PeerBenchOptions& o, bool haveLiggghts, std::ost
 PeerBenchResult runPeerBenchmark(const PeerBenchOptions& o, std::ostream& progress) {
   PeerBenchResult result;
   fs::create_directories(o.workDir);
-  for (const char* input : {"in.settle", "in.bench"})
+  const char* kSystem = o.system.c_str();
+  for (const char* input : {"in.settle", "in.bench", "in.bench_wet"})
     fs::copy_file(fs::path(o.peerDir) / input, fs::path(o.workDir) / input,
                   fs::copy_options::overwrite_existing);
   const bool haveLiggghts = o.withLiggghts && findExecutable("liggghts").has_value();
@@ -74,7 +74,7 @@ PeerBenchResult runPeerBenchmark(const PeerBenchOptions& o, std::ostream& progre
                           "(apt-get install liggghts; bench/run.sh does it)";
   result.packingSource = settlePacking(o, haveLiggghts, progress);
 
-  const PeerParameters peer = readPeerParameters(o.workDir + "/in.bench");
+  const PeerParameters peer = readPeerParameters(o.workDir + "/" + o.input);
   const PeerPacking packing =
       replicateAlongX(readLiggghtsData(o.workDir + "/" + kSettledData), o.nrep);
   PeerSlab slab = makePeerSlab(packing, peer);
@@ -123,9 +123,9 @@ PeerBenchResult runPeerBenchmark(const PeerBenchOptions& o, std::ostream& progre
     for (std::size_t k = 0; k < o.threads.size(); ++k) {
       LiggghtsJob job;
       job.workDir = o.workDir;
-      job.input = "in.bench";
+      job.input = o.input;
       job.processes = o.threads[k];
-      job.logFile = "log.bench.np" + std::to_string(job.processes) + ".run" + std::to_string(rep + 1);
+      job.logFile = "log." + o.input.substr(3) + ".np" + std::to_string(job.processes) + ".run" + std::to_string(rep + 1);
       job.variables = {{"nrep", std::to_string(o.nrep)},
                        {"npre", std::to_string(o.npre)},
                        {"nbench", std::to_string(o.nbench)}};

@@ -19,6 +19,9 @@ struct PeerBenchOptions {
   int reps = 3;          // runs per code and thread count (medians are printed)
   std::vector<int> threads{1, 2};
   bool withLiggghts = true;  // run LIGGGHTS where it is installed
+  // Which variant: in.bench (dry) or in.bench_wet (liquid bridges), and its name.
+  std::string input = "in.bench";
+  std::string system = "peer slab";
 };
 
 struct PeerBenchResult {

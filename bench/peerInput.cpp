@@ -1,5 +1,7 @@
 #include "bench/peerInput.hpp"
 
+#include <cmath>
+
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -60,8 +62,9 @@ LiggghtsInput::LiggghtsInput(const std::string& path) : path_(path) {
         variables_.emplace(w[1], w[3]);  // like LIGGGHTS: the first definition wins
       } else if (w[0] == "timestep" && w.size() >= 2) {
         numbers_["timestep"] = std::stod(w[1]);
-      } else if (w[0] == "fix" && w.size() >= 7 && w[3] == "property/global") {
-        numbers_[w[4]] = std::stod(w.back());  // "peratomtypepair 1 VALUE": one type
+      } else if (w[0] == "fix" && w.size() >= 6 && w[3] == "property/global") {
+        // "peratomtypepair 1 VALUE", "peratomtype VALUE", "scalar VALUE": one atom type
+        numbers_[w[4]] = std::stod(w.back());
       } else if (w[0] == "fix" && w.size() >= 5 && w[3] == "gravity") {
         numbers_["gravity"] = std::stod(w[4]);
       } else if (w[0] == "fix" && w.size() >= 5 && w[3] == "viscous") {
@@ -75,6 +78,10 @@ LiggghtsInput::LiggghtsInput(const std::string& path) : path_(path) {
       throw std::runtime_error(path + ": cannot read a number in '" + raw + "'");
     }
   }
+}
+
+bool LiggghtsInput::has(const std::string& key) const {
+  return numbers_.count(key) || variables_.count(key);
 }
 
 double LiggghtsInput::number(const std::string& key) const {
@@ -115,7 +122,18 @@ PeerParameters readPeerParameters(const std::string& path) {
   p.splitY = in.number("ys");
   p.bottomLayerTop = in.region("rbot")[5];
   p.shearVelocity = in.number("U");
+  // The wet variant (in.bench_wet, cohesion easo/capillary/viscous).
+  if (in.has("surfaceLiquidContentInitial")) {
+    p.wet = true;
+    p.surfaceTension = in.number("surfaceTension");
+    p.contactAngle = in.number("contactAngle");
+    p.liquidContentPercent = in.number("surfaceLiquidContentInitial");
+  }
   return p;
+}
+
+double peerBridgeVolume(const PeerParameters& p, double radius) {
+  return 0.05 * 2.0 * p.liquidContentPercent / 100.0 * 4.0 / 3.0 * M_PI * radius * radius * radius;
 }
 
 }  // namespace wetgran::bench

@@ -20,6 +20,7 @@ class LiggghtsInput {
  public:
   explicit LiggghtsInput(const std::string& path);
   double number(const std::string& key) const;  // a missing key is an error naming the file
+  bool has(const std::string& key) const;
   std::vector<double> region(const std::string& name) const;
   const std::string& path() const { return path_; }
 
@@ -45,7 +46,16 @@ struct PeerParameters {
   double splitY = 0;               // ys: bottom particles with y > ys move [m] (in.bench)
   double bottomLayerTop = 0;       // particles with z < this are the glued bottom [m] (in.bench)
   double shearVelocity = 0;        // U: along +x, of the moving bottom and the wall y = Ly
+  // Liquid bridges (in.bench_wet): LIGGGHTS' easo/capillary/viscous parameters.
+  bool wet = false;
+  double surfaceTension = 0;        // [N/m]
+  double contactAngle = 0;          // [rad]; LIGGGHTS takes it in radians
+  double liquidContentPercent = 0;  // surfaceLiquidContentInitial: % of a particle's volume
 };
+
+// The bridge volume of two particles of radius R in LIGGGHTS' easo model:
+// Vbond = 0.05 (V_i + V_j), V = content/100 4/3 pi R^3.
+double peerBridgeVolume(const PeerParameters& p, double radius);
 
 // The contact law, time step, gravity, skin and side walls, common to both inputs.
 PeerParameters readContactAndBox(const LiggghtsInput& input);

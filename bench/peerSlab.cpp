@@ -16,6 +16,14 @@ PeerSlab makePeerSlab(const PeerPacking& packing, const PeerParameters& peer) {
   s.contact.rolling.stiffness = 0.0;
   s.contact.torsion.stiffness = 0.0;
   s.capillary.law = dem::CapillaryLaw::none;
+  if (peer.wet) {
+    // Willett's simple form (Eq. 11-12) with LIGGGHTS' bridge volume and contact angle:
+    // the laws differ (in.bench_wet), the liquid and its amount do not.
+    s.capillary.law = dem::CapillaryLaw::willettSimple;
+    s.capillary.surfaceTension = peer.surfaceTension;
+    s.capillary.contactAngle = peer.contactAngle;
+    s.capillary.bridgeVolume = peerBridgeVolume(peer, 0.5 * packing.diameter.front());
+  }
   s.gravity = dem::Vec3(0.0, 0.0, -peer.gravity);
   s.timeStep = peer.timeStep;
   s.skin = peer.skin;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <ostream>
@@ -9,6 +11,8 @@
 #include <stdexcept>
 
 #include "bench/machine.hpp"
+#include "dem/coarse_graining/timeAverage.hpp"
+#include "dem/io/snapshotFile.hpp"
 #include "dem/config/configReader.hpp"
 #include "dem/config/configWriter.hpp"
 #include "dem/io/checkpointFile.hpp"
@@ -17,6 +21,37 @@
 namespace wetgran::bench {
 
 namespace {
+
+template <class F>
+double secondsOf(F&& f) {
+  const auto t0 = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// One sampling instant of the on-line average as the run does it (dem/app/runLoop.cpp,
+// emitShearEvents): the snapshot, the snapshot file, the addition to a time average
+// whose window starts now (so that it samples), each timed `reps` times.
+void timeAveraging(dem::SplitBottomRheometer& sim, const dem::RunConfig& config, const std::string& file,
+                   int reps, PresetBenchResult& r) {
+  std::vector<double> snap, add, write;
+  for (int k = 0; k < reps; ++k) {
+    dem::Snapshot s;
+    snap.push_back(secondsOf([&] { s = sim.snapshot(); }));
+    write.push_back(secondsOf([&] { dem::io::writeSnapshot(file, s, config); }));
+    dem::RunConfig c = config;
+    c.averaging.start = 0.0;
+    c.averaging.end = 1e9;
+    dem::cg::TimeAverage average(c);
+    add.push_back(secondsOf([&] { average.add(s); }));
+    if (average.sampleCount() != 1) throw std::logic_error("the bench's time average took no sample");
+  }
+  std::filesystem::remove(file);
+  r.snapshotSeconds = median(snap);
+  r.averageAddSeconds = median(add);
+  r.snapshotFileSeconds = median(write);
+  r.stepsPerSample = long(std::llround(config.averaging.interval / sim.timeStep()));
+}
 
 std::string readText(const std::string& path) {
   std::ifstream in(path);
@@ -71,8 +106,11 @@ PresetBenchResult runPresetBenchmark(const std::string& name, const PresetBenchO
   // The start state, from the cache where it was made by the same configuration.
   namespace fs = std::filesystem;
   fs::create_directories(o.workDir);
-  const std::string cached = o.workDir + "/" + name + ".start.h5";
-  const std::string keyFile = o.workDir + "/" + name + ".start.key";
+  // A preset in a subfolder of the cases (validation/paper-sector30) is cached flat.
+  std::string flat = name;
+  std::replace(flat.begin(), flat.end(), '/', '-');
+  const std::string cached = o.workDir + "/" + flat + ".start.h5";
+  const std::string keyFile = o.workDir + "/" + flat + ".start.key";
   std::ostringstream key;
   key << config.sourceText << "\n# bench: shear_steps = " << o.shearSteps << "\n";
   dem::RheometerState start;
@@ -98,6 +136,7 @@ PresetBenchResult runPresetBenchmark(const std::string& name, const PresetBenchO
     const dem::Snapshot snap = sim.snapshot();
     fig.contactsPerFreeParticle = contactsPerFreeParticle(snap.mobility, snap.contacts);
   }
+  result.timeStep = sim.timeStep();
   result.note = setupNote + "; " + std::to_string(o.steps) +
                 " timed shear steps per run, each from that state";
 
@@ -108,14 +147,39 @@ PresetBenchResult runPresetBenchmark(const std::string& name, const PresetBenchO
       c.threads = row.threads;
       dem::SplitBottomRheometer s(c, start);
       std::int64_t taken = 0;
+      const std::size_t rebuilds0 = s.listRebuilds();
       timeRun(row, [&] { taken = s.advance(o.steps); });
+      fig.rebuildsPerRun = long(s.listRebuilds() - rebuilds0);
       if (taken != o.steps)
         throw std::runtime_error(name + ": a timed run stopped after " + std::to_string(taken) +
                                  " of " + std::to_string(o.steps) + " steps (end of the shear phase)");
       progress << "[bench] " << name << " " << row.threads << " thread(s), run " << rep + 1
                << ": " << row.seconds.back() << " s\n";
     }
+  {
+    dem::RunConfig c = config;
+    c.threads = 1;
+    dem::SplitBottomRheometer s(c, start);
+    timeAveraging(s, c, o.workDir + "/" + flat + ".bench-snapshot.h5", std::max(3, o.reps), result);
+    for (const ThroughputRow& row : result.rows)
+      if (row.threads == 1 && !row.seconds.empty()) result.stepSeconds = row.medianSeconds() / double(row.steps);
+  }
   return result;
+}
+
+void printAveragingCost(std::ostream& out, const std::string& name, const PresetBenchResult& r) {
+  if (!(r.stepSeconds > 0.0) || r.stepsPerSample <= 0) return;
+  const double interval = r.stepSeconds * double(r.stepsPerSample);
+  const double averaging = r.snapshotSeconds + r.averageAddSeconds;
+  char line[320];
+  std::snprintf(line, sizeof line,
+                "  %s: on-line averaging, a sample every %ld steps (averaging.interval): snapshot %.2f ms + "
+                "time average %.2f ms = %.2f %% of the interval's steps at 1 thread (%.0f ms); the snapshot "
+                "file %.2f ms more (%.2f %%)\n",
+                name.c_str(), r.stepsPerSample, 1e3 * r.snapshotSeconds, 1e3 * r.averageAddSeconds,
+                100.0 * averaging / interval, 1e3 * interval, 1e3 * r.snapshotFileSeconds,
+                100.0 * r.snapshotFileSeconds / interval);
+  out << line;
 }
 
 }  // namespace wetgran::bench

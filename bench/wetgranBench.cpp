@@ -14,6 +14,8 @@
 #include "bench/machine.hpp"
 #include "bench/peerBenchmark.hpp"
 #include "bench/presetBenchmark.hpp"
+#include "bench/projection.hpp"
+#include "dem/config/configReader.hpp"
 #include "dem/interaction/pairForceKernel.hpp"
 #include "common/version.hpp"
 
@@ -61,7 +63,8 @@ int main(int argc, char** argv) {
   preset.casesDir = WETGRAN_SOURCE_DIR "/cases/dem";
   std::string threadList = "1,2";
   std::string presets = "quick,quarter";
-  bool noLiggghts = false, noPeer = false;
+  std::string projected = "quick,quarter,paper";
+  bool noLiggghts = false, noPeer = false, noWet = false;
   app.add_option("--peer-dir", peer.peerDir, "folder with the peer's in.settle and in.bench")
       ->capture_default_str();
   app.add_option("--work", peer.workDir,
@@ -77,8 +80,13 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 50))->capture_default_str();
   app.add_option("--threads", threadList, "comma-separated thread counts")->capture_default_str();
   app.add_flag("--no-liggghts", noLiggghts, "do not run LIGGGHTS even where it is installed");
+  app.add_flag("--no-wet", noWet, "skip the wet peer slab (in.bench_wet: liquid bridges)");
   app.add_flag("--no-peer", noPeer, "skip the peer slab");
   app.add_option("--presets", presets, "comma-separated presets of cases/dem/ ('' for none)")
+      ->capture_default_str();
+  app.add_option("--project", projected,
+                 "comma-separated presets whose protocol's wall time is projected from the timed "
+                 "presets ('' for none)")
       ->capture_default_str();
   app.add_option("--cases", preset.casesDir, "folder of the presets")->capture_default_str();
   app.add_option("--preset-settle-s", preset.maxSettleTime,
@@ -102,12 +110,22 @@ int main(int argc, char** argv) {
     std::vector<ThroughputRow> rows;
     std::vector<SystemFigures> figures;
     std::vector<std::string> notes;
-    if (!noPeer) {
-      const PeerBenchResult r = runPeerBenchmark(peer, std::cerr);
+    std::vector<MeasuredPreset> measured;
+    std::vector<std::pair<std::string, PresetBenchResult>> presetResults;
+    std::vector<PeerBenchOptions> peers;
+    if (!noPeer) peers.push_back(peer);
+    if (!noPeer && !noWet) {
+      PeerBenchOptions wet = peer;
+      wet.input = "in.bench_wet";
+      wet.system = "peer slab wet";
+      peers.push_back(wet);
+    }
+    for (const PeerBenchOptions& variant : peers) {
+      const PeerBenchResult r = runPeerBenchmark(variant, std::cerr);
       rows.insert(rows.end(), r.rows.begin(), r.rows.end());
       figures.push_back(r.figures);
-      notes.push_back("peer slab packing: " + r.packingSource);
-      notes.push_back("peer slab: " + std::to_string(peer.npre) + " untimed steps from the packing, then " +
+      notes.push_back(variant.system + " packing: " + r.packingSource);
+      notes.push_back(variant.system + " (" + variant.input + "): " + std::to_string(peer.npre) + " untimed steps from the packing, then " +
                       std::to_string(peer.nbench) + " timed steps per run, " +
                       std::to_string(peer.reps) + " runs per code and thread count");
       if (!r.liggghtsRan) notes.push_back(r.liggghtsNote);
@@ -124,6 +142,8 @@ int main(int argc, char** argv) {
       rows.insert(rows.end(), r.rows.begin(), r.rows.end());
       figures.push_back(r.figures);
       notes.push_back(name + ": " + r.note);
+      measured.push_back({name, wetgran::dem::loadConfig(file), r.figures.particles, r.timeStep});
+      presetResults.emplace_back(name, r);
     }
 
     std::cout << "particle-steps per second (all particles, glued ones included, as LIGGGHTS "
@@ -131,8 +151,15 @@ int main(int argc, char** argv) {
     printThroughputTable(std::cout, rows);
     std::cout << "\nratios (same run)\n";
     for (const SystemFigures& f : figures) printRatios(std::cout, rows, f.system, peer.threads);
+    printWetOverDry(std::cout, rows, "peer slab wet", "peer slab", peer.threads);
     std::cout << "\nper system\n";
     for (const SystemFigures& f : figures) printSystemFigures(std::cout, f);
+    for (const auto& [name, r] : presetResults) printAveragingCost(std::cout, name, r);
+    std::vector<std::string> projectNames;
+    std::stringstream toProject(projected);
+    for (std::string name; std::getline(toProject, name, ',');)
+      if (!name.empty()) projectNames.push_back(name);
+    printProjections(std::cout, projectNames, preset.casesDir, measured, rows, peer.threads);
     std::cout << "\nnotes\n";
     for (const std::string& n : notes) std::cout << "  " << n << "\n";
   } catch (const std::exception& e) {

@@ -253,6 +253,7 @@ double SplitBottomRheometer::phaseTime() const { return impl_->dem->time() - imp
 double SplitBottomRheometer::timeStep() const { return impl_->dem->timeStep(); }
 double SplitBottomRheometer::kineticEnergy() const { return impl_->dem->kineticEnergy(); }
 std::size_t SplitBottomRheometer::particleCount() const { return impl_->dem->particles().size(); }
+std::size_t SplitBottomRheometer::listRebuilds() const { return impl_->dem->rebuildCount(); }
 std::size_t SplitBottomRheometer::freeParticleCount() const { return impl_->freeCount; }
 const RunConfig& SplitBottomRheometer::config() const { return impl_->config; }
 const Particles& SplitBottomRheometer::particles() const { return impl_->dem->particles(); }

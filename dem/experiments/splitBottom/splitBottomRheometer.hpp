@@ -35,6 +35,7 @@ class SplitBottomRheometer {
   double kineticEnergy() const;  // of the free particles [J]
   std::size_t particleCount() const;   // all, walls included
   std::size_t freeParticleCount() const;
+  std::size_t listRebuilds() const;    // neighbour-list rebuilds of this object's engine
 
   // The liquid-bridge events (formed, ruptured; Eq. 12) since the last call, for the
   // snapshot file being written: the first call starts the engine's recording and returns
