@@ -20,3 +20,8 @@ target_link_libraries(wetgran-bench PRIVATE wetgran_bench CLI11::CLI11)
 target_compile_definitions(wetgran-bench PRIVATE
   WETGRAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   WETGRAN_BINARY_DIR="${CMAKE_BINARY_DIR}")
+
+# The OpenFOAM viscosity models, where foam_solver/ is built (WETGRAN_OPENFOAM).
+if(WETGRAN_FOAM_FOUND)
+  add_subdirectory(foam)
+endif()
