@@ -112,8 +112,8 @@ int main(int argc, char** argv) {
   // initial mmap threshold, and freed memory at the top of the heap is given back
   // (trimmed): whether an update's temporaries are fresh pages, faulted in and zeroed
   // by the kernel, then depends on the heap's history, not on the model, and the same
-  // update took 0.4 or 4 ms. Fixed thresholds keep the freed fields in the heap, as a
-  // long solver run's heap does, so the timing is of the models' work.
+  // update took 0.4 or 4 ms. Fixed thresholds keep the freed fields in the heap, so
+  // that the timing is of the models' work and every run starts alike.
   if (!defaultMalloc) {
     mallopt(M_MMAP_THRESHOLD, 64 << 20);
     mallopt(M_TRIM_THRESHOLD, 256 << 20);
