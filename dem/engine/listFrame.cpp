@@ -22,7 +22,12 @@ ListFrame chooseListFrame(const WallMotion& motion, const Particles& p,
     if (motion.angularVelocity == 0.0) return f;
     for (const PlanarWall& w : walls)
       if (w.normal.x() != 0.0 || w.normal.y() != 0.0) return f;
-    const double share = atRest < 0.0 ? 1.0 : moving / (atRest + moving);
+    // Rounded to 1/1024: the radii come from positions that the rotation by Omega dt per
+    // step changes in their last bits, and a resumed run chooses its frame from the
+    // positions at the resume. Unrounded, the two frames would differ by rounding, which
+    // can move a rebuild by a step and so change the trajectory's bits; rounded, they are
+    // the same (and any frame is valid).
+    const double share = atRest < 0.0 ? 1.0 : std::round(1024.0 * moving / (atRest + moving)) / 1024.0;
     f.kind = ListFrame::Kind::rotationAboutZ;
     f.angularVelocity = share * motion.angularVelocity;
   } else {

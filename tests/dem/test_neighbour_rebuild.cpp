@@ -11,6 +11,7 @@
 #include <random>
 
 #include "dem/engine/demEngine.hpp"
+#include "dem/engine/listFrame.hpp"
 #include "dem/engine/particleOrder.hpp"
 #include "dem/neighbour/contactHistory.hpp"
 #include "dem/neighbour/neighbourList.hpp"
@@ -235,4 +236,30 @@ TEST(ListFrame, TurningWithTheWallsMissesNoContactAndRebuildsLessOften) {
       << "lab frame " << lab.rebuildCount() << " rebuilds, turning frame " << turning.rebuildCount();
   std::cout << "rebuilds in 3000 steps: lab frame " << lab.rebuildCount() << ", turning frame "
             << turning.rebuildCount() << "\n";
+}
+
+TEST(ListFrame, TheSameFrameFromTheWallsTurnedByAnyAngle) {
+  // A resumed run chooses its frame from the positions at the resume: the walls have
+  // turned since, and their radii changed in the last bits.
+  Particles p;
+  std::uint64_t id = 1;
+  for (int k = 0; k < 400; ++k) {
+    const double a = 0.0157 * k;
+    add(p, id++, Mobility::rotatingWall, Vec3(0.110 * std::cos(a), 0.110 * std::sin(a), 1e-3));
+    add(p, id++, Mobility::staticWall, Vec3(0.085 * std::cos(a), 0.085 * std::sin(a), 0.0));
+  }
+  WallMotion m;
+  m.angularVelocity = 2.0 * M_PI * 0.01;
+  const ListFrame f0 = chooseListFrame(m, p, {});
+  EXPECT_NEAR(f0.angularVelocity, m.angularVelocity * 111.0 / 197.0, m.angularVelocity / 1024.0);
+  for (double turn : {1e-3, 0.37, 2.9}) {
+    const double c = std::cos(turn), s = std::sin(turn);
+    Particles q = p;
+    for (std::size_t i = 0; i < q.size(); ++i)
+      if (q.mobility[i] == Mobility::rotatingWall)
+        for (int step = 0; step < 50; ++step)  // as the engine turns them, step by step
+          q.position[i] = Vec3(c * q.position[i].x() - s * q.position[i].y(),
+                               s * q.position[i].x() + c * q.position[i].y(), q.position[i].z());
+    EXPECT_EQ(chooseListFrame(m, q, {}).angularVelocity, f0.angularVelocity) << "turned by 50 x " << turn;
+  }
 }
