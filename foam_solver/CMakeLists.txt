@@ -94,6 +94,16 @@ set_target_properties(wetgranViscosityModels PROPERTIES
     CXX_STANDARD 14
     LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
 
+# The boundary conditions of the core-box case (screened vents), a library of their own so that a
+# case with OpenFOAM's own viscosity models loads no viscosity model of ours.
+add_library(wetgranBoundaryConditions SHARED
+    boundaryConditions/screenedVent/screenedVentFvPatchScalarField.C)
+target_include_directories(wetgranBoundaryConditions PUBLIC boundaryConditions/screenedVent)
+target_link_libraries(wetgranBoundaryConditions PUBLIC wetgranFoam)
+set_target_properties(wetgranBoundaryConditions PROPERTIES
+    CXX_STANDARD 14
+    LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
+
 set(WETGRAN_FOAM_FOUND TRUE PARENT_SCOPE)
 set(WETGRAN_FOAM_LIBDIR "${CMAKE_BINARY_DIR}/lib" PARENT_SCOPE)
 message(STATUS "foam_solver: building libwetgranViscosityModels.so against ${WETGRAN_OPENFOAM_HEADERS}")

@@ -11,12 +11,14 @@ if(WETGRAN_FOAM_FOUND AND TARGET wetgranViscosityModels)
 endif()
 # name suffix -> flow rule in cases/coreBoxFilling/constant/flowRules/ (suffixes in
 # lower case, so that other suites' filters such as ctest -R PowerLaw do not pick
-# these minute-long case runs; ctest -L case selects them, -LE case leaves them out)
+# these minute-long case runs; ctest -L case selects them, -LE case leaves them out).
+# The default case: a shot by pressure through screened vents; carried-mu-i is its
+# default rule (the chain's), the rheometer's power law and a Newtonian fluid beside it.
 set(_corebox_rules
-    newtonian=newtonian
-    openfoam-power-law=openfoamPowerLaw-F35-resin1-4kPa
+    carried-mu-i=carried-muI-F35-resin
+    mu-i=muI-cohesion
     granular-power-law=powerLaw-F35-resin1-4kPa
-    mu-i=muI-cohesion)
+    newtonian=newtonian)
 foreach(_pair IN LISTS _corebox_rules)
   string(REPLACE "=" ";" _pair "${_pair}")
   list(GET _pair 0 _name)
@@ -27,10 +29,9 @@ foreach(_pair IN LISTS _corebox_rules)
   set_tests_properties(coreBoxFilling.reduced.${_name} PROPERTIES
       SKIP_RETURN_CODE 77 TIMEOUT 900 ENVIRONMENT "${_corebox_env}" LABELS "foam;case")
 endforeach()
-# Parallel = serial within 1 % holds for the default mu(I) rule (measured 2.7e-3);
-# the power-law plug is too fragile for it after sand reaches a vent (measured
-# 1.9e-2 at 0.15 s, docs/core-box-filling.md), so it is not registered here.
-foreach(_pair IN ITEMS mu-i=muI-cohesion)
+# Parallel = serial within 1 % of the fill curve, for the default rule (measured in
+# docs/core-box-filling.md).
+foreach(_pair IN ITEMS carried-mu-i=carried-muI-F35-resin)
   string(REPLACE "=" ";" _pair "${_pair}")
   list(GET _pair 0 _name)
   list(GET _pair 1 _rule)

@@ -20,9 +20,11 @@ model=$(sed -n 's|^ *transportModel *\([A-Za-z]*\);.*|\1|p' "$src/constant/flowR
 # the copies of the case below find that file through WETGRAN_SOURCE_DIR.
 export WETGRAN_SOURCE_DIR=${WETGRAN_SOURCE_DIR:-$(cd "$(dirname "$0")/../.." && pwd)}
 . "$WETGRAN_SOURCE_DIR/cases/foamEnvironment.sh"
-# only the library this build made (ctest passes WETGRAN_FOAM_LIB), never another checkout's
-foamOwnViscosityModel "$model" || { [ -n "${WETGRAN_FOAM_LIB:-}" ] && wetgranFoamLibrary 2> /dev/null; } \
-    || skip "flow rule $rule (transportModel $model) needs libwetgranViscosityModels.so (build with -DWETGRAN_OPENFOAM=ON)"
+# only the libraries this build made (ctest passes WETGRAN_FOAM_LIB), never another checkout's;
+# the screened vents need the boundary-condition library beside it
+{ [ -n "${WETGRAN_FOAM_LIB:-}" ] && wetgranFoamLibrary 2> /dev/null \
+    && [ -f "$(dirname "$WETGRAN_FOAM_LIB")/libwetgranBoundaryConditions.so" ]; } \
+    || skip "the case's screened vents (and flow rule $rule, transportModel $model) need the wetgran libraries (build with -DWETGRAN_OPENFOAM=ON)"
 
 rm -rf "$work" && mkdir -p "$work" || fail "cannot make $work"
 for mode in serial parallel; do

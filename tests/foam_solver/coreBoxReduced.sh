@@ -1,19 +1,21 @@
 #!/bin/bash
 # Test: the reduced core-box filling (cases/coreBoxFilling, Allrun -reduced:
-# coarse mesh, short shot) conserves and bounds the sand phase.
-#   coreBoxReduced.sh CASE_DIR WORK_DIR FLOW_RULE
-# Runs a copy of the case in WORK_DIR with constant/flowRules/FLOW_RULE and checks
-#   - the run reached the reduced end time;
-#   - sand conservation: |Q t - V_vents - V_domain| <= 1 % of Q t at every time with
-#     sand in the box, where Q t is the nominal shot (inlet velocity x nozzle area x t),
-#     V_vents the sand that left through the vents and V_domain the sand in box + nozzle;
-#     and the same with the MULES flux through the inlet in place of Q t;
+# coarse mesh; a shot by pressure through screened vents by default) keeps the sand
+# in the box, conserves and bounds it.
+#   coreBoxReduced.sh CASE_DIR WORK_DIR FLOW_RULE [END_TIME [FILL]]
+# Runs a copy of the case in WORK_DIR with constant/flowRules/FLOW_RULE (to END_TIME,
+# default the reduced end time) and checks
+#   - the run reached the end time;
+#   - the screens hold the sand: sand out through the vents < 0.1 % of the shot;
+#   - sand conservation: |shot - V_vents - V_domain| <= 1e-6 of the shot at every time
+#     step with sand in the box (shot: the sand in reservoir and nozzle at t = 0 plus
+#     what came through the inlet; V_domain the sand in box, nozzle and reservoir);
 #   - boundedness: -1e-6 <= alpha.sand <= 1 + 1e-6 in every cell at every time step;
-#   - the box is actually being filled (fill fraction > 0.1 at the end).
-# Exit 77 (ctest SKIP_RETURN_CODE) where OpenFOAM, or the wetgran library a
-# wetgran flow rule needs, is not there.
+#   - the box is being filled (fill fraction > 0.1 at the end) and, with FILL
+#     (e.g. 0.99), that the fill fraction reached FILL.
+# Exit 77 (ctest SKIP_RETURN_CODE) where OpenFOAM, or the wetgran libraries, are not there.
 set -u
-src=$1; work=$2; rule=$3
+src=$1; work=$2; rule=$3; tEndOpt=${4:-}; fillGoal=${5:-0.1}
 skip() { echo "SKIPPED: $*"; exit 77; }
 fail() { echo "FAILED: $*"; exit 1; }
 command -v interFoam > /dev/null && command -v blockMesh > /dev/null \
@@ -24,39 +26,42 @@ model=$(sed -n 's|^ *transportModel *\([A-Za-z]*\);.*|\1|p' "$src/constant/flowR
 # the copies of the case below find that file through WETGRAN_SOURCE_DIR.
 export WETGRAN_SOURCE_DIR=${WETGRAN_SOURCE_DIR:-$(cd "$(dirname "$0")/../.." && pwd)}
 . "$WETGRAN_SOURCE_DIR/cases/foamEnvironment.sh"
-# only the library this build made (ctest passes WETGRAN_FOAM_LIB), never another checkout's
-foamOwnViscosityModel "$model" || { [ -n "${WETGRAN_FOAM_LIB:-}" ] && wetgranFoamLibrary 2> /dev/null; } \
-    || skip "flow rule $rule (transportModel $model) needs libwetgranViscosityModels.so (build with -DWETGRAN_OPENFOAM=ON)"
+# only the libraries this build made (ctest passes WETGRAN_FOAM_LIB), never another checkout's;
+# the screened vents need the boundary-condition library beside it
+{ [ -n "${WETGRAN_FOAM_LIB:-}" ] && wetgranFoamLibrary 2> /dev/null \
+    && [ -f "$(dirname "$WETGRAN_FOAM_LIB")/libwetgranBoundaryConditions.so" ]; } \
+    || skip "the case's screened vents (and flow rule $rule, transportModel $model) need the wetgran libraries (build with -DWETGRAN_OPENFOAM=ON)"
 
 rm -rf "$work" && mkdir -p "$work" && cp -r "$src" "$work/case" || fail "cannot copy the case to $work"
 cd "$work/case" && ./Allclean
 start=$(date +%s)
-./Allrun -reduced -noPictures -flowRule "$rule" > Allrun.log 2>&1 || { tail -30 Allrun.log; fail "Allrun -reduced failed (log in $work/case)"; }
+endOpt=""; [ -n "$tEndOpt" ] && endOpt="-endTime $tEndOpt"
+./Allrun -reduced -noPictures -flowRule "$rule" $endOpt > Allrun.log 2>&1 || { tail -30 Allrun.log; fail "Allrun -reduced failed (log in $work/case)"; }
 echo "reduced run with flow rule $rule: $(( $(date +%s) - start )) s wall"
 cat postProcessing/fill/summary.txt
 
 . ./caseParameters; . system/geometrySummary
+tEnd=${tEndOpt:-$reducedEndTime}
 csv=postProcessing/fill/fillFraction.csv
-Q=$(awk -v U=$inletVelocity -v a=$nozzleX0 -v b=$nozzleX1 -v h=$cellSizeMM 'BEGIN { printf "%.12g", U * (b - a) * h * 1e-6 }')
-awk -F, -v Q=$Q -v Vbox=$boxVolume -v tEnd=$reducedEndTime '
+awk -F, -v Vbox=$boxVolume -v tEnd=$tEnd -v goal=$fillGoal '
     NR == 1 { next }
-    { t = $1; Vin = $4; Vout = $5; Vdom = $6; lo = $8; hi = $9; f = $3; n++
-      if ($2 > 1e-3 * Vbox) {                       # sand in the box
-          e1 = (Q * t - Vout - Vdom) / (Q * t); e1 = e1 < 0 ? -e1 : e1
-          e2 = (Vin - Vout - Vdom) / Vin;       e2 = e2 < 0 ? -e2 : e2
-          if (e1 > m1) { m1 = e1; t1 = t }; if (e2 > m2) { m2 = e2; t2 = t }
-      }
+    { t = $1; shot = $4; Vout = $5; err = $7 + 0; lo = $8; hi = $9; f = $3; n++
+      if ($2 > 1e-3 * Vbox) { e = err < 0 ? -err : err; if (e > m1) { m1 = e; t1 = t } }
+      if (f > fmax) { fmax = f; if (tGoal == "" && f >= goal) tGoal = t }
       if (n == 1 || lo < amin) { amin = lo; tmin = t }; if (n == 1 || hi > amax) { amax = hi; tmax = t } }
     END {
         bad = 0
-        printf "end time %g s (expected %g), fill fraction %.4f\n", t, tEnd, f
-        printf "conservation vs nominal shot Q t: max %.3e at t = %g s (limit 1e-2)\n", m1, t1
-        printf "conservation vs inlet MULES flux: max %.3e at t = %g s (limit 1e-2)\n", m2, t2
+        printf "end time %g s (expected %g), fill fraction %.4f, highest %.4f\n", t, tEnd, f, fmax
+        printf "sand out through the vents: %.3e of the shot (limit 1e-3)\n", Vout / shot
+        printf "conservation: max %.3e of the shot at t = %g s (limit 1e-6)\n", m1, t1
         printf "alpha.sand min %.3e at t = %g s, max 1 + %.3e at t = %g s (limit 1e-6)\n", amin, tmin, amax - 1, tmax
+        if (tGoal != "") printf "fill fraction %g reached at t = %g s\n", goal, tGoal
         if (t < tEnd * (1 - 1e-6)) { print "FAILED: the run stopped before the end time"; bad = 1 }
-        if (m1 > 1e-2 || m2 > 1e-2) { print "FAILED: sand not conserved within 1 %"; bad = 1 }
+        if (Vout > 1e-3 * shot) { print "FAILED: more than 0.1 % of the shot left through the vents"; bad = 1 }
+        if (m1 > 1e-6) { print "FAILED: sand not conserved within 1e-6 of the shot"; bad = 1 }
         if (amin < -1e-6 || amax > 1 + 1e-6) { print "FAILED: alpha.sand out of [0, 1] by more than 1e-6"; bad = 1 }
         if (f < 0.1) { print "FAILED: the box is hardly filled (fill fraction < 0.1)"; bad = 1 }
+        if (fmax < goal) { printf "FAILED: the fill fraction did not reach %g\n", goal; bad = 1 }
         exit bad
     }' $csv || fail "checks on $work/case/$csv"
 echo "PASSED"

@@ -124,6 +124,23 @@ TEST_F(ViscosityModels, MuIHydrostaticPartAndStrainRateFactor) {
   (void)p;
 }
 
+TEST_F(ViscosityModels, MuIWithoutSolverPressureUsesTheOverburdenOnly) {
+  // pName none: the solver's p (here 1e5 Pa everywhere) is not read, pG = rho g (ref - z)
+  auto& p = gMesh->pressure(Foam::dimPressure, 1e5, 1e5);
+  auto m = model(muIDict("rho rho [1 -3 0 0 0 0 0] 1000; pName none;"
+                         " g g [0 1 -2 0 0 0 0] (0 0 -10); hydrostaticRef hydrostaticRef [0 1 0 0 0 0 0] (0 0 0.5);"));
+  const Foam::tmp<Foam::volScalarField> tnu = m->nu();
+  const Foam::volVectorField& C = gMesh->mesh().C();
+  int above = 0;
+  forAll(C, i) {
+    const double want = muIClosedForm(G_, 1000*10*(0.5 - C[i].z()), 1000);
+    EXPECT_NEAR(tnu()[i], want, 1e-12*want) << "cell " << i;
+    above += C[i].z() > 0.5;  // above the reference: pG floored at 0, mu = mu2
+  }
+  EXPECT_GT(above, 0);
+  (void)p;
+}
+
 TEST_F(ViscosityModels, MuIFloorsAndLimitsHoldAndStayFinite) {
   // gammaDot = 0 and p <= 0: the floors decide, nu is finite and within [nuMin, nuMax]
   G_ = 0;

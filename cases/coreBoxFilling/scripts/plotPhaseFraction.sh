@@ -7,6 +7,9 @@
 # How: the mesh is uniform squares (scripts/makeBlockMeshDict.sh), so every cell
 # is drawn by gnuplot as a filled square at its centre (writeCellCentres) with
 # the colour of its alpha; walls, obstacle, nozzle and vents are drawn on top.
+# The 3D box (Allrun -3d) is drawn in its slice through the shooting hole's axis
+# (the cells whose centre lies within half a cell of z = sliceZ; snappyHexMesh's
+# cells are the background's cubes except at the walls, where they are snapped).
 # Needs the case's time directories in ASCII (reconstructPar after a parallel run).
 # Usage: scripts/plotPhaseFraction.sh [caseDir]
 set -e
@@ -29,7 +32,7 @@ times=$(ls -d [0-9]* | grep -E '^[0-9.e+-]+$' | sort -g | awk '$1 > 0')
 field() {
     awk '/^internalField/ {
             if ($2 == "uniform") { uni = $3; sub(";", "", uni); u = 1; next }
-            getline; n = $1; getline; for (i = 0; i < n; i++) { getline; gsub(/[()]/, ""); print $1 (NF > 1 ? " " $2 : "") }
+            getline; n = $1; getline; for (i = 0; i < n; i++) { getline; gsub(/[()]/, ""); print $1 (NF > 1 ? " " $2 " " $3 : "") }
             exit }
          END { if (u) print "uniform " uni }' "$1"
 }
@@ -42,6 +45,7 @@ deco=$out/.decorations.gp
     echo "set object 1 rect from $boxX0,$boxY0 to $boxX1,$boxY1 front fs empty border lc rgb 'black' lw 2"
     echo "set object 2 rect from $nozzleX0,$boxY1 to $nozzleX1,$nozzleY1 front fs empty border lc rgb 'black' lw 2"
     [ -n "$obstacleMM" ] && { set -- $obstacleMM; echo "set object 3 rect from $1,$3 to $2,$4 front fs solid 1.0 border lc rgb 'gray40' fc rgb 'gray70'"; }
+    [ -n "${pinMM:-}" ] && { set -- $pinMM; echo "set object 4 rect from $1,$3 to $2,$4 front fs solid 1.0 border lc rgb 'gray40' fc rgb 'gray70'"; }
     for k in $(seq 1 $nVents); do
         eval set -- \$vent${k}MM
         case $1 in
@@ -60,10 +64,12 @@ for t in $times; do
     [ -f $t/alpha.sand ] || continue
     field $t/alpha.sand > $out/.alpha
     if head -1 $out/.alpha | grep -q uniform; then
-        a=$(awk '{ print $2 }' $out/.alpha); awk -v a=$a '{ print $1 * 1000, $2 * 1000, a }' $out/.centres > $out/.alpha_$t.dat
+        a=$(awk '{ print $2 }' $out/.alpha); awk -v a=$a -v zs="${sliceZ:-}" -v h=$cellSizeMM '
+            zs == "" || ($3 * 1000 - zs < h / 2 && zs - $3 * 1000 <= h / 2) { print $1 * 1000, $2 * 1000, a }' $out/.centres > $out/.alpha_$t.dat
     else
         [ "$(wc -l < $out/.alpha)" = "$ncell" ] || { echo "plotPhaseFraction: $t/alpha.sand has not $ncell cells" >&2; exit 1; }
-        paste -d' ' $out/.centres $out/.alpha | awk '{ print $1 * 1000, $2 * 1000, $3 }' > $out/.alpha_$t.dat
+        paste -d' ' $out/.centres $out/.alpha | awk -v zs="${sliceZ:-}" -v h=$cellSizeMM '
+            zs == "" || ($3 * 1000 - zs < h / 2 && zs - $3 * 1000 <= h / 2) { print $1 * 1000, $2 * 1000, $4 }' > $out/.alpha_$t.dat
     fi
     gnuplot <<PLOT
 set terminal pngcairo size 640,440 noenhanced

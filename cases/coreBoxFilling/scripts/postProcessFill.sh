@@ -3,7 +3,8 @@
 #   postProcessing/fill/fillFraction.csv   time, sand in box, fill fraction, cumulative
 #                                          sand in/out, sand in domain, conservation
 #                                          error, min/max alpha  (one row per time step)
-#   postProcessing/fill/ventPressures.csv  time, p beside each vent and in the nozzle [Pa]
+#   postProcessing/fill/ventFlows.csv      time, air and sand volume flux out of each vent [m^3/s]
+#   postProcessing/fill/ventPressures.csv  time, p beside each vent, in the nozzle and the blow head [Pa]
 #   postProcessing/fill/summary.txt        time to fill, final fill, losses, checks
 #   postProcessing/fill/fillFraction.png, ventPressures.png   (gnuplot, if installed)
 # Usage: scripts/postProcessFill.sh [caseDir]   (default: the case this script is in)
@@ -28,7 +29,7 @@ for k in $(seq 1 $nVents); do need vent${k}Flow surfaceFieldValue.dat; ventFiles
 
 # sand in the domain at t = 0: the nozzle is filled for a pressure shot (Allrun: setFields)
 V0=0
-[ "$inletType" = pressure ] && V0=$(awk -v a=$nozzleX0 -v b=$nozzleX1 -v y0=$boxY1 -v y1=$nozzleY1 -v h=$cellSizeMM 'BEGIN { printf "%.12g", (b - a) * (y1 - y0) * h * 1e-9 }')
+[ "$inletType" = pressure ] && V0=$shotVolume
 
 # Tag every line with its source so one awk pass can join the series on time.
 {
@@ -40,7 +41,7 @@ V0=0
         for f in $(series vent${k}Flow surfaceFieldValue.dat); do sed "s/^/v$k /" $f; done
     done
 } | awk -v nv=$nVents -v V0=$V0 -v thr=$fillThreshold -v rule="$rule" -v csv=$out/fillFraction.csv \
-        -v sum=$out/summary.txt '
+        -v vcsv=$out/ventFlows.csv -v sum=$out/summary.txt '
 $2 == "#" && $3 == "Volume" && $1 == "box" { Vbox = $5 + 0; next }
 $2 ~ /^#/ { next }
 {
@@ -49,24 +50,36 @@ $2 ~ /^#/ { next }
     else if ($1 == "tot") tot[t] = $3
     else if ($1 == "in")  inflow[t] = -$3          # into the domain: negative flux
     else if ($1 == "ab")  { amin[t] = $3; amax[t] = $4 }
-    else { k = substr($1, 2) + 0; vout[k, t] = $3; vair[k, t] = $4 }
+    else { k = substr($1, 2) + 0; vout[k, t] = $3; vphi[k, t] = $4 }
 }
+function abs(x) { return x < 0 ? -x : x }
 END {
     if (Vbox <= 0) { print "postProcessFill: box volume not found" > "/dev/stderr"; exit 1 }
-    print "time,sandInBox,fillFraction,sandIn,sandOut,sandInDomain,conservationError,alphaMin,alphaMax" > csv
+    # the shot: sand in the domain at t = 0 (reservoir and nozzle of a pressure shot)
+    # plus what came in through the inlet; the error is relative to it
+    print "time,sandInBox,fillFraction,sandShot,sandOut,sandInDomain,conservationError,alphaMin,alphaMax" > csv
+    printf "time" > vcsv
+    for (k = 1; k <= nv; k++) printf ",air_vent%d,sand_vent%d", k, k > vcsv
+    printf "\n" > vcsv
     Vin = 0; Vout = 0; tp = 0; maxErr = 0; lo = 1e30; hi = -1e30; tFill = -1; last = -1
     for (n = 1; n <= nt; n++) {
         t = T[n]
         if (tv[n] <= last) continue                   # restart overlap
         dt = tv[n] - tp; tp = tv[n]; last = tv[n]
         Vin += inflow[t] * dt
-        for (k = 1; k <= nv; k++) { Vout += vout[k, t] * dt; lost[k] += vout[k, t] * dt; air[k] += vair[k, t] * dt }
+        printf "%.8g", tv[n] > vcsv
+        for (k = 1; k <= nv; k++) {
+            Vout += vout[k, t] * dt; lost[k] += vout[k, t] * dt; air[k] += (vphi[k, t] - vout[k, t]) * dt
+            printf ",%.6e,%.6e", vphi[k, t] - vout[k, t], vout[k, t] > vcsv
+        }
+        printf "\n" > vcsv
         f = box[t] / Vbox
-        err = (Vin > 0) ? (Vin - Vout - (tot[t] - V0)) / Vin : 0
-        if (Vin > 0.01 * Vbox && (err < 0 ? -err : err) > maxErr) maxErr = (err < 0 ? -err : err)
+        shot = V0 + Vin
+        err = (shot > 0) ? (shot - Vout - tot[t]) / shot : 0
+        if (box[t] > 1e-3 * Vbox && abs(err) > maxErr) maxErr = abs(err)
         if (amin[t] < lo) lo = amin[t]; if (amax[t] > hi) hi = amax[t]
         if (tFill < 0 && f >= thr) tFill = tv[n]
-        printf "%.8g,%.8e,%.6f,%.8e,%.8e,%.8e,%.3e,%.6e,%.8f\n", tv[n], box[t], f, Vin, Vout, tot[t], err, amin[t], amax[t] > csv
+        printf "%.8g,%.8e,%.6f,%.8e,%.8e,%.8e,%.3e,%.6e,%.8f\n", tv[n], box[t], f, shot, Vout, tot[t], err, amin[t], amax[t] > csv
         Qin = inflow[t]
     }
     printf "flow rule                   %s\n", rule > sum
@@ -76,17 +89,17 @@ END {
     if (tFill >= 0) printf "time to fill                %.4f s  (fill fraction >= %g)\n", tFill, thr > sum
     else            printf "time to fill                not reached (fill fraction < %g at %g s)\n", thr, last > sum
     if (Qin > 0) printf "ideal fill time V_box/Q_in  %.4f s  (Q_in = %.4e m^3/s at the end)\n", Vbox / Qin, Qin > sum
-    printf "sand in through the nozzle  %.6e m^3\n", Vin > sum
-    printf "sand out through the vents  %.6e m^3 (%.2f %% of the inflow)\n", Vout, (Vin > 0 ? 100 * Vout / Vin : 0) > sum
+    printf "sand shot (initial %.6e m^3 + through the inlet %.6e m^3) %.6e m^3\n", V0, Vin, shot > sum
+    printf "sand out through the vents  %.6e m^3 (%.4f %% of the shot)\n", Vout, (shot > 0 ? 100 * Vout / shot : 0) > sum
     for (k = 1; k <= nv; k++) printf "  vent%d: sand %.4e m^3, air %.4e m^3\n", k, lost[k], air[k] > sum
-    printf "conservation |in - out - (sand in domain - initial)|/in: end %.3e, max %.3e\n", (Vin > 0 ? (Vin - Vout - (tot[T[nt]] - V0)) / Vin : 0), maxErr > sum
+    printf "conservation |shot - out - sand in domain|/shot: end %.3e, max %.3e\n", err, maxErr > sum
     printf "alpha bounds over the run   min %.6e, max %.10f\n", lo, hi > sum
 }'
 
 # pressures beside the vents and at the nozzle inlet (probes, in Pa)
 pfiles=$(series ventProbes p)
 if [ -n "$pfiles" ]; then
-    { printf "time"; for k in $(seq 1 $nVents); do printf ",p_vent%d" $k; done; printf ",p_nozzle\n"
+    { printf "time"; for k in $(seq 1 $nVents); do printf ",p_vent%d" $k; done; printf ",p_nozzle,p_blowHead\n"
       cat $pfiles | awk '/^#/ { next } { if ($1 + 0 <= last) next; last = $1 + 0; printf "%s", $1; for (i = 2; i <= NF; i++) printf ",%s", $i; printf "\n" }'
     } > $out/ventPressures.csv
     awk -F, 'NR == 1 { for (i = 2; i <= NF; i++) name[i] = $i; nf = NF; next }
@@ -111,7 +124,7 @@ set output "$out/ventPressures.png"
 set title "Pressure beside the vents and in the nozzle, flow rule $rule"
 set ylabel "p [Pa]"; unset y2label; unset y2tics; set yrange [*:*]; set key right top
 set logscale y; set yrange [0.1:*]
-plot for [i=2:$((nVents + 2))] "$out/ventPressures.csv" every ::1 using 1:(column(i) > 0.1 ? column(i) : 0.1) with lines title columnhead(i)
+plot for [i=2:$((nVents + 3))] "$out/ventPressures.csv" every ::1 using 1:(column(i) > 0.1 ? column(i) : 0.1) with lines title columnhead(i)
 PLOT
 fi
 cat $out/summary.txt

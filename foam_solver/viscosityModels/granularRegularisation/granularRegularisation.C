@@ -115,7 +115,11 @@ void Foam::granularRegularisation::read
 Foam::tmp<Foam::volScalarField> Foam::granularRegularisation::p() const
 {
     const fvMesh& mesh = U_.mesh();
-    const volScalarField* pPtr = mesh.findObject<volScalarField>(pName_);
+    // pName none: the granular pressure is the level alone (below), whatever
+    // pressure the solver has, e.g. the overburden of the sand where the
+    // solver's pressure also carries the air's (a pressure-driven shot)
+    const volScalarField* pPtr =
+        pName_ == "none" ? nullptr : mesh.findObject<volScalarField>(pName_);
 
     // The level: pRef plus the hydrostatic part the solver does not compute
     const volScalarField pLevel
@@ -135,7 +139,7 @@ Foam::tmp<Foam::volScalarField> Foam::granularRegularisation::p() const
     if (!pPtr)
     {
         // interFoam builds p after the mixture: use the level until then
-        if (!warnedNoPressure_)
+        if (!warnedNoPressure_ && pName_ != "none")
         {
             Info<< "granularRegularisation: no field " << pName_
                 << " registered yet, using pRef = " << pRef_.value()

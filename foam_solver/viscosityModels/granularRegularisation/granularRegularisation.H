@@ -26,7 +26,11 @@ Description
     bulk that a solver without gravity (simpleFoam) does not compute, zero at
     the point \c hydrostaticRef (the free surface or the top ring); leave it
     out where p already holds it (interFoam).  Before the solver has registered p (interFoam
-    builds p after its mixture) the pressure is pRef.
+    builds p after its mixture) the pressure is pRef.  \c pName \c none uses
+    no solver field at all: pG = max(pRef + rho g & (x - hydrostaticRef), pMin),
+    the overburden of the bulk, for a solver whose p also carries a pressure the
+    grains do not feel (the air's in a pressure-driven shot: Terzaghi's effective
+    stress, total minus pore pressure).
 
     Strain rate: gammaDot = max(sqrt(2)|symm(grad U)|, gammaDotMin), OpenFOAM's
     strain rate, which is dU/dy in simple shear and U_i/b in a narrow Couette
