@@ -3,6 +3,7 @@
 #   scripts/compareFlowRules.sh OUT_PREFIX "t1 t2 ..." CASE1[:LABEL1] CASE2[:LABEL2] ...
 # writes OUT_PREFIX-snapshots.png (one row per case, one column per time, the
 # sand fraction) and OUT_PREFIX-fill.png (the fill curves and vent losses together).
+# Used by scripts/runStudy.sh for the vent study and the flow rules side by side.
 # LABEL defaults to the case's flow-rule name. Each case must have been
 # post-processed (Allrun does it: postProcessing/fill/ with the .alpha_<time>.dat
 # tables of scripts/plotPhaseFraction.sh).
@@ -39,7 +40,7 @@ half=$(awk -v h=$cellSizeMM 'BEGIN { print h / 2 * 1.04 }')
     echo "set terminal pngcairo size 800,500 noenhanced"
     echo "set output '$prefix-fill.png'"
     echo "set datafile separator ','"
-    echo "set xlabel 'time [s]'; set ylabel 'fill fraction (solid), vent losses / inflow (dashed)'"
+    echo "set xlabel 'time [s]'; set ylabel 'fill fraction (solid), sand out of the vents / shot (dashed)'"
     echo "set yrange [0:1.05]; set key left top; set grid"
     printf "plot "
     i=0
