@@ -14,9 +14,10 @@ endif()
 # these minute-long case runs; ctest -L case selects them, -LE case leaves them out).
 # The default case: a shot by pressure through screened vents; carried-mu-i is its
 # default rule (the chain's), the rheometer's power law and a Newtonian fluid beside it.
+# (mu(I) with cohesion, muI-cohesion, is left out to keep the suite short: it shares
+# the carried rule's model.)
 set(_corebox_rules
     carried-mu-i=carried-muI-F35-resin
-    mu-i=muI-cohesion
     granular-power-law=powerLaw-F35-resin1-4kPa
     newtonian=newtonian)
 foreach(_pair IN LISTS _corebox_rules)

@@ -25,6 +25,7 @@ half=$(awk -v h=$cellSizeMM 'BEGIN { print h / 2 * 1.04 }')
         c=${arg%%:*}; label=${arg#*:}
         [ "$label" = "$arg" ] && label=$(ruleOf $c)
         j=0
+        echo "load '$c/postProcessing/fill/.decorations.gp'; unset colorbox"   # its own vents
         for t in $times; do
             j=$((j + 1))
             f=$c/postProcessing/fill/.alpha_$t.dat

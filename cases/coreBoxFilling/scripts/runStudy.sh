@@ -5,8 +5,9 @@
 #   vents   three vent layouts at the default shot (2 mm cells, 0.5 s): the default
 #           (top corners, beside the nozzle, behind the core print), the corners
 #           only, and the default layout with a tenth of the open area (f = 0.02)
-#   rules   the chain's carried rule (default), the rheometer's power law and the
-#           Newtonian fluid on the default shot (2 mm cells, 0.5 s)
+#   rules   the rheometer's power law and the Newtonian fluid on the default shot
+#           (2 mm cells, 0.5 s), beside the chain's carried rule of the vents
+#           study's default run (run vents first: the same case)
 #   3d      the 3D box, coarse (4 mm), on 2 ranks
 # Usage: scripts/runStudy.sh vents|rules|3d WORK_DIR   (two runs at a time at most)
 set -e
@@ -19,8 +20,7 @@ case "$study" in
     vents) variants=("default||$opts2d"
                      "corners|s/^ventsTop=.*/ventsTop=\"4 96\"/;s/^ventsBottom=.*/ventsBottom=\"6 94\"/;s/^ventsRight=.*/ventsRight=\"\"/|$opts2d"
                      "smallArea|s/^ventOpenArea=.*/ventOpenArea=0.02/|$opts2d") ;;
-    rules) variants=("carried||$opts2d"
-                     "powerLaw||$opts2d -flowRule powerLaw-F35-resin1-4kPa"
+    rules) variants=("powerLaw||$opts2d -flowRule powerLaw-F35-resin1-4kPa"
                      "newtonian||$opts2d -flowRule newtonian") ;;
     3d)    variants=("coarse||-3d -parallel") ;;
     *) echo "runStudy: study vents, rules or 3d, not '$study'" >&2; exit 1 ;;
@@ -46,6 +46,10 @@ for p in "${pids[@]}"; do wait $p || exit 1; done
 # side by side, from the finished runs (their pictures' tables)
 if [ "$study" != 3d ]; then
     args=(); times="0.1 0.2 0.3 0.4 0.5"
+    if [ "$study" = rules ]; then
+        [ -d "$work/vents-default" ] || { echo "runStudy: rules compares with $work/vents-default: run the vents study first" >&2; exit 1; }
+        args+=("$work/vents-default:carried")
+    fi
     for v in "${variants[@]}"; do n=${v%%|*}; args+=("$work/$study-$n:$n"); done
     "$here/scripts/compareFlowRules.sh" "$root/docs/images/coreBox-$study" "$times" "${args[@]}"
 fi
