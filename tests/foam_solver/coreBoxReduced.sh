@@ -2,7 +2,7 @@
 # Test: the reduced core-box filling (cases/coreBoxFilling, Allrun -reduced:
 # coarse mesh; a shot by pressure through screened vents by default) keeps the sand
 # in the box, conserves and bounds it.
-#   coreBoxReduced.sh CASE_DIR WORK_DIR FLOW_RULE [END_TIME [FILL]]
+#   coreBoxReduced.sh CASE_DIR WORK_DIR FLOW_RULE [END_TIME [FILL [OPEN_AREA]]]
 # Runs a copy of the case in WORK_DIR with constant/flowRules/FLOW_RULE (to END_TIME,
 # default the reduced end time) and checks
 #   - the run reached the end time;
@@ -13,10 +13,14 @@
 #   - boundedness: -1e-5 <= alpha.sand <= 1 + 1e-5 in every cell at every time step
 #     (MULES with nLimiterIter 10 leaves ~1e-6 on the 2 mm mesh, docs/core-box-filling.md);
 #   - the box is being filled: the fill fraction reached FILL (default 0.05; the
-#     Newtonian fluid, the slowest, is at 0.06 by the reduced end time).
+#     Newtonian fluid, the slowest, is at 0.06 by the reduced end time);
+#   - with OPEN_AREA (the screens' f, set in the copy): the screen's law, Idelchik's
+#     p_c = zeta rho_a/2 (q/(A f))^2 of screenedVent, in the probe beside each vent
+#     (p_c, in the box cell in front of it) against the vent's air flow q (A its face
+#     area), within 3 % + 2 Pa wherever that cell is air (alpha < 1e-3) and p_c > 50 Pa.
 # Exit 77 (ctest SKIP_RETURN_CODE) where OpenFOAM, or the wetgran libraries, are not there.
 set -u
-src=$1; work=$2; rule=$3; tEndOpt=${4:-}; fillGoal=${5:-0.05}
+src=$1; work=$2; rule=$3; tEndOpt=${4:-}; fillGoal=${5:-0.05}; openArea=${6:-}
 skip() { echo "SKIPPED: $*"; exit 77; }
 fail() { echo "FAILED: $*"; exit 1; }
 command -v interFoam > /dev/null && command -v blockMesh > /dev/null \
@@ -35,6 +39,7 @@ export WETGRAN_SOURCE_DIR=${WETGRAN_SOURCE_DIR:-$(cd "$(dirname "$0")/../.." && 
 
 rm -rf "$work" && mkdir -p "$work" && cp -r "$src" "$work/case" || fail "cannot copy the case to $work"
 cd "$work/case" && ./Allclean
+[ -n "$openArea" ] && sed -i "s/^ventOpenArea=.*/ventOpenArea=$openArea/" caseParameters
 start=$(date +%s)
 endOpt=""; [ -n "$tEndOpt" ] && endOpt="-endTime $tEndOpt"
 ./Allrun -reduced -noPictures -flowRule "$rule" $endOpt > Allrun.log 2>&1 || { tail -30 Allrun.log; fail "Allrun -reduced failed (log in $work/case)"; }
@@ -64,4 +69,25 @@ awk -F, -v Vbox=$boxVolume -v tEnd=$tEnd -v goal=$fillGoal '
         if (fmax < goal) { printf "FAILED: the fill fraction did not reach %g\n", goal; bad = 1 }
         exit bad
     }' $csv || fail "checks on $work/case/$csv"
+if [ -n "$openArea" ]; then
+    # the probes' alpha.sand (same rows as their p) tells where the cell beside a vent is air
+    pa=$(ls -d postProcessing/ventProbes/*/ | sort -t/ -k3 -g | head -1)alpha.sand
+    paste -d, postProcessing/fill/ventFlows.csv postProcessing/fill/ventPressures.csv \
+        <(awk '/^#/ { next } { if ($1 + 0 <= last) next; last = $1 + 0; printf "%s", $2; for (i = 3; i <= NF; i++) printf ",%s", $i; printf "\n" }' "$pa" | sed '1i alpha') \
+    | awk -F, -v nv=$nVents -v f=$openArea -v zeta=$ventLossCoefficient -v A=$(awk -v w=$ventWidth -v h=$cellSizeMM 'BEGIN { print w * h * 1e-6 }') '
+        NR == 1 { next }
+        $1 != $(2 * nv + 2) { skipped++; next }     # the rows of one time step
+        { for (k = 1; k <= nv; k++) {
+              q = $(2 * k); pc = $(2 * nv + 2 + k); a = $(2 * nv + 2 + nv + 2 + 1 + k - 1)
+              if (a < 1e-3 && pc > 50) {
+                  want = zeta * 0.6 * (q / (A * f))^2; d = pc - want; d = d < 0 ? -d : d; n++
+                  if (d - 2 > worst) { worst = d - 2; rel = d / want; tw = $1; kw = k; pw = pc; ww = want }
+                  if (d > 0.03 * want + 2) bad++
+              } } }
+        END {
+            printf "screen law at %d (vent, time) pairs: worst |p_c - zeta rho_a/2 (q/(A f))^2| = %.3g of the law (vent%d, t = %g s: %.1f Pa against %.1f Pa; limit 3 %% + 2 Pa)\n", n, rel, kw, tw, pw, ww
+            if (n < 20) { print "FAILED: fewer than 20 pairs to compare"; exit 1 }
+            if (bad) { printf "FAILED: %d pairs off the screen law\n", bad; exit 1 }
+        }' || fail "screen law on $work/case"
+fi
 echo "PASSED"
