@@ -40,8 +40,8 @@ set_tests_properties(coreBoxFilling.screenLaw PROPERTIES
 # Parallel = serial within 1 % of the fill curve: the shot by pressure through the
 # screened vents, with the Newtonian fluid (measured: equal to the digits written).
 # The default carried mu(I) rule fails it (serial 0.446, parallel 0.213 full at
-# 0.15 s, docs/core-box-filling.md: an open defect of the wetgran muI model on
-# 2 ranks with this case), so it is not registered here;
+# 0.15 s): its flow here moves as much with the p_rgh solver's tolerance alone
+# (docs/core-box-filling.md), so it is not registered here;
 # tests/foam_solver/coreBoxParallel.sh CASE WORK carried-muI-F35-resin runs it.
 foreach(_pair IN ITEMS newtonian=newtonian)
   string(REPLACE "=" ";" _pair "${_pair}")
