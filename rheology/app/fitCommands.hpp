@@ -57,6 +57,14 @@ struct CarryOptions {
   std::filesystem::path rule, target, output = ".";
   std::string commandLine;
 };
+// wetgran-fit calibrate (rheology/app/calibrateCommand.cpp): a campaign's design table
+// against a rheometer CSV -> calibration.json (rheology/calibration/calibration.hpp).
+struct CalibrateOptions {
+  std::filesystem::path design, rheometer, confirmation, output = ".";
+  std::string terms = "linear+curvature";
+  double gammadotMin = 0.0, gammadotMax = 1e300, pressureTolerance = 0.05;
+  std::string commandLine;
+};
 struct SynthesizeOptions {
   std::vector<std::string> curves;  // "K,alpha,pe"
   std::filesystem::path output;
@@ -75,5 +83,6 @@ void runTable(const CommonOptions& common, const MuTableOptions& options);
 void runSynthesize(const SynthesizeOptions& options);
 void runDimensionless(const CommonOptions& common, const DimensionlessOptions& options);
 void runCarry(const CarryOptions& options);
+void runCalibrate(const CalibrateOptions& options);
 
 }  // namespace wetgran::rheology::app

@@ -6,6 +6,7 @@
 //   wetgran-fit table FIELDS.h5 --I-bins 12 --p-bins 6
 //   wetgran-fit dimensionless RUN1/fields.h5 RUN2/fields.h5 -o OUTDIR
 //   wetgran-fit carry OUTDIR/dimensionlessRule.json --target cases/targets/F35_resin.toml -o OUT
+//   wetgran-fit calibrate design.csv --rheometer measured.csv -o OUTDIR
 //   wetgran-fit synthesize --curve 2084,0.90,4000 --curve 3291,1.07,8000 -o curves.csv
 #include <CLI/CLI.hpp>
 
@@ -80,6 +81,8 @@ int main(int argc, char** argv) {
   DimensionlessOptions dimensionless;
   CarryOptions carry;
   carry.commandLine = common.commandLine;
+  CalibrateOptions calib;
+  calib.commandLine = common.commandLine;
 
   auto* cMuI = app.add_subcommand("muI", "|tau| = mu(I) p + c (Jop et al. 2006) from DEM cells -> flowRule muICoeffs");
   addCommon(cMuI, common);
@@ -129,6 +132,19 @@ int main(int argc, char** argv) {
   cCarry->add_option("--target", carry.target, "target material, e.g. cases/targets/F35_resin.toml")->required();
   cCarry->add_option("-o,--output", carry.output, "output folder (created if missing)")->capture_default_str();
 
+  auto* cCalib = app.add_subcommand(
+      "calibrate", "DEM parameters whose flow curves match a rheometer's: response surfaces over a campaign's design -> calibration.json");
+  cCalib->add_option("design", calib.design, "design table of a calibration campaign (docs/file-formats.md)")->required();
+  cCalib->add_option("--rheometer", calib.rheometer, "the measured flow curves (rheometer CSV)")->required();
+  cCalib->add_option("--confirm", calib.confirmation, "the confirmation run's rows (design-table format) to compare");
+  cCalib->add_option("--terms", calib.terms, "response-surface terms: linear, linear+curvature, interactions, quadratic")
+      ->capture_default_str();
+  cCalib->add_option("--gammadot-min", calib.gammadotMin, "use measured rows with gammadot_g >= this [1/s]")->capture_default_str();
+  cCalib->add_option("--gammadot-max", calib.gammadotMax, "use measured rows with gammadot_g <= this [1/s]");
+  cCalib->add_option("--pressure-tolerance", calib.pressureTolerance, "relative spread of p_e within one level")
+      ->capture_default_str();
+  cCalib->add_option("-o,--output", calib.output, "output folder (created if missing)")->capture_default_str();
+
   auto* cSynth = app.add_subcommand("synthesize", "write SYNTHETIC power-law flow curves as a rheometer CSV (examples, tests)");
   cSynth->add_option("--curve", synth.curves, "K,alpha,p_e[Pa] of one curve (repeat)")->required();
   cSynth->add_option("-o,--output", synth.output, "CSV file to write")->required();
@@ -149,6 +165,7 @@ int main(int argc, char** argv) {
     else if (cSynth->parsed()) runSynthesize(synth);
     else if (cDimless->parsed()) runDimensionless(common, dimensionless);
     else if (cCarry->parsed()) runCarry(carry);
+    else if (cCalib->parsed()) runCalibrate(calib);
   } catch (const std::exception& e) {
     std::cerr << "wetgran-fit: error: " << e.what() << "\n";
     return 1;

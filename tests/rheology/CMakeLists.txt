@@ -13,6 +13,7 @@ wetgran_add_test(test_rheology
     test_flowRules.cpp
     test_muIBond.cpp
     test_carryRule.cpp
+    test_calibration.cpp
   LIBS wetgran_rheology)
 
 # The command end to end (needs the wetgran-fit executable).

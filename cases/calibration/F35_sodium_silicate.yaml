@@ -1,0 +1,51 @@
+# The calibration campaign of F35 + sodium silicate, m_SS/m_F = 0.02 (issue 16;
+# workflow/calibration.smk, docs/calibration.md): which DEM parameters make the quick
+# lid geometry's material flow, carried through the Couette viscometer, like the
+# rheometer's curves at 4 and 8 kPa (cases/rheometer/F35_sodium_silicate_2pct.csv,
+# synthetic from the paper's Table 1).
+#
+#   nice -n 10 snakemake -s workflow/calibration.smk --cores 2 --config preset=cases/calibration/F35_sodium_silicate.yaml
+name: F35_sodium_silicate
+
+rheometer: cases/rheometer/F35_sodium_silicate_2pct.csv
+target: cases/targets/F35_sodium_silicate.toml
+# p_e levels of the DEM runs and of the viscometer [Pa]; empty: the rheometer CSV's levels
+pe: []
+
+dem:
+  preset: cases/calibration/lid_fast_short.toml
+  threads: 1
+  # match: the DEM liquid's surface tension is set so that the DEM's Bond number
+  # Bo = F_c / (p d^2) equals the target's at every p_e (F_c = 2 pi R gamma cos theta):
+  # the carry then needs no extrapolation in Bo (docs/calibration.md). A number: that
+  # surface tension [N/m] for every run.
+  surface_tension: match
+
+# The DEM parameters varied, coded -1 (low) to +1 (high). mu_c: sliding friction
+# (the paper's 0.01 gives mu_m ~ 0.1-0.14; the rheometer asks for |tau|/p ~ 0.3-0.5);
+# mu_r: rolling friction coefficient (angular grains; its spring k_r = k_t);
+# vb_nl: bridge volume (V_b/R^3 = vb_nl/1000 for the 2 mm grains; the target's
+# m_SS/m_F = 0.02 over 6 bridges gives V_b/R^3 = 0.049); theta_deg: contact angle.
+factors:
+  mu_c: {low: 0.1, high: 0.5}
+  mu_r: {low: 0.0, high: 0.2}
+  vb_nl: {low: 20, high: 80}
+  theta_deg: {low: 0, high: 30}
+
+design:
+  type: fractional_factorial   # 2^(4-1), I = x1 x2 x3 x4, + 1 centre: 9 points x 2 p_e
+  centre_points: 1
+
+# the surrogate's terms (rheology/calibration/responseSurface): the design supports
+# the linear terms and the curvature the centre point measures (one pure-quadratic term)
+surrogate:
+  terms: linear+curvature
+
+viscometer:
+  rates: [0.4, 2, 8.9, 42, 200]
+  parameters:            # key=value of cases/couetteViscometer/parameters
+    nr: 20
+    nz: 20
+    iterations: 1000
+
+powerlaw_fit: "--gammadot-min 0.4 --gammadot-max 200"
