@@ -101,6 +101,8 @@ def rheometer_levels(path):
     return levels
 
 
+if str(C["rheometer"]) == "truth" and not C.get("pe"):
+    raise WorkflowError(f"calibration: {PRESET_FILE}: rheometer: truth needs the p_e levels in 'pe'")
 PE = [int(p) for p in (C.get("pe") or rheometer_levels(RHEOMETER))]
 if not PE or any(not (0 < p <= 10_000_000) for p in PE):
     raise WorkflowError(f"calibration: {PRESET_FILE}: pe = {PE}; need levels in (0, 1e7] Pa")
@@ -173,14 +175,39 @@ def split_run(name):
     return point, int(pe)
 
 
+FIXED = {k: float(v) for k, v in (C.get("fixed") or {}).items()}
+TRUTH = {k: float(v) for k, v in (C.get("truth") or {}).items()}
+for key in calibration_design.FACTOR_KEYS:
+    if key not in POINT[NAMES[0]][1] and key not in FIXED:
+        raise WorkflowError(f"calibration: {PRESET_FILE}: {key} is neither a factor nor in 'fixed'; "
+                            f"every run needs {', '.join(calibration_design.FACTOR_KEYS)}")
+for key in FIXED:
+    if key in POINT[NAMES[0]][1] or key not in calibration_design.FACTOR_KEYS:
+        raise WorkflowError(f"calibration: {PRESET_FILE}: fixed.{key}: not a DEM parameter of the campaign, "
+                            f"or a factor too; allowed: the keys of {', '.join(calibration_design.FACTOR_KEYS)} "
+                            f"that are not factors")
+# A preset with `truth` (the test's, cases/calibration/tiny.yaml) measures its own
+# "rheometer": the chain run at those parameters (runs truth-pe..., their viscometer curves).
+if str(C["rheometer"]) == "truth":
+    if sorted(TRUTH) != sorted(n for n, _, _ in BOX):
+        raise WorkflowError(f"calibration: {PRESET_FILE}: rheometer: truth needs 'truth' with a value "
+                            f"of every factor ({', '.join(n for n, _, _ in BOX)})")
+    RHEOMETER = os.path.join(OUT, "truth", "rheometer.csv")
+
+
 def parameters_of(name):
-    """The physical parameters of a run: a design point's, or the proposed point's
-    (confirm-pe...: read from the surrogate's proposal when the run is configured)."""
+    """The physical parameters of a run: a design point's, the surrogate's proposal
+    (confirm-pe..., read when the run is configured) or the preset's truth, each with the
+    preset's fixed values of the parameters that are no factors."""
     point, _ = split_run(name)
     if point == "confirm":
         with open(PROPOSAL) as f:
-            return json.load(f)["parameters"]
-    return POINT[point][1]
+            varied = json.load(f)["parameters"]
+    elif point == "truth":
+        varied = TRUTH
+    else:
+        varied = POINT[point][1]
+    return {**FIXED, **varied}
 
 
 def preset(name):
@@ -207,7 +234,7 @@ onstart:
           f"target {TARGET}; rheometer {RHEOMETER}; results in {OUT}")
 
 
-localrules: all, configureConfirm, dimensionless, carry, designTable, surrogate, confirmTable, confirmation, calibrated, report
+localrules: all, configure, configureSpecial, truthRheometer, dimensionless, carry, designTable, surrogate, confirmTable, confirmation, calibrated, report, proposalReport
 
 
 rule all:
@@ -217,19 +244,40 @@ rule all:
 
 include: "rules/demRuns.smk"
 
-ruleorder: configureConfirm > configure
+ruleorder: configureSpecial > configure
 
 
-rule configureConfirm:
-    # the surrogate's best point, configured as the design points are (overrides())
+rule configureSpecial:
+    # the surrogate's best point (confirm) or the test's truth, configured as the design
+    # points are (overrides())
     input:
-        PROPOSAL,
+        lambda w: [PROPOSAL] if w.special == "confirm" else [],
     output:
-        os.path.join(RUNS, "confirm-pe{pe}.toml"),
+        os.path.join(RUNS, "{special}-pe{pe}.toml"),
+    wildcard_constraints:
+        special="confirm|truth",
+        pe=r"\d+",
     run:
-        text = f'base = "{DEM_PRESET}"\nname = "confirm-pe{wildcards.pe}"\n' + overrides(f"confirm-pe{wildcards.pe}")
+        name = f"{wildcards.special}-pe{wildcards.pe}"
         with open(output[0], "w") as f:
-            f.write(text)
+            f.write(f'base = "{DEM_PRESET}"\nname = "{name}"\n' + overrides(name))
+
+
+rule truthRheometer:
+    # the truth's viscometer curves as one rheometer CSV (flowCurve.csv has its columns)
+    input:
+        expand(os.path.join(OUT, "viscometer", "truth", "pe{pe}", "flowCurve.csv"), pe=PE),
+    output:
+        os.path.join(OUT, "truth", "rheometer.csv"),
+    run:
+        rows = []
+        for path in input:
+            with open(path) as f:
+                lines = [l for l in f.read().splitlines() if l.strip()]
+            header, rows = lines[0], rows + lines[1:]
+        with open(output[0], "w") as f:
+            f.write(f"# the chain's own flow curves at the truth {json.dumps(TRUTH)} "
+                    f"(workflow/calibration.smk, rule truthRheometer)\n" + header + "\n" + "\n".join(rows) + "\n")
 
 
 def fields(point):
@@ -392,6 +440,14 @@ rule calibrated:
             shutil.copy2(os.path.join(RUNS, run_name("confirm", pe), "config.toml"), out)
 
 
+def report_manifest(page):
+    return json.dumps({
+        "page": page, "preset": PRESET_FILE, "name": NAME, "out": OUT, "root": ROOT, "rheometer": RHEOMETER,
+        "target": TARGET, "pe": PE, "points": NAMES, "factors": [[n, lo, hi] for n, lo, hi in BOX],
+        "powerlawFit": POWERLAW_FIT, "demPreset": DEM_PRESET,
+        "surfaceTension": C["dem"].get("surface_tension", "match")})
+
+
 rule report:
     input:
         final=FINAL,
@@ -402,13 +458,29 @@ rule report:
         md=os.path.join(OUT, "report", "calibration.md"),
         html=os.path.join(OUT, "report", "calibration.html"),
     params:
-        manifest=lambda w: json.dumps({
-            "preset": PRESET_FILE, "name": NAME, "out": OUT, "root": ROOT, "rheometer": RHEOMETER,
-            "target": TARGET, "pe": PE, "points": NAMES, "factors": [[n, lo, hi] for n, lo, hi in BOX],
-            "powerlawFit": POWERLAW_FIT, "demPreset": DEM_PRESET,
-            "surfaceTension": C["dem"].get("surface_tension", "match")}),
+        manifest=report_manifest("calibration"),
     run:
         manifest = os.path.join(OUT, "report", "manifest.json")
+        os.makedirs(os.path.dirname(manifest), exist_ok=True)
+        with open(manifest, "w") as f:
+            f.write(params.manifest)
+        shell("python3 {input.script} " + manifest)
+
+
+rule proposalReport:
+    # the page before the confirmation run: the surrogate's proposal and its prediction
+    # (snakemake ... OUT/report/proposal.html, for a campaign stopped there)
+    input:
+        proposal=PROPOSAL,
+        design=rules.designTable.output,
+        script=os.path.join(SCRIPTS, "report.py"),
+    output:
+        md=os.path.join(OUT, "report", "proposal.md"),
+        html=os.path.join(OUT, "report", "proposal.html"),
+    params:
+        manifest=report_manifest("proposal"),
+    run:
+        manifest = os.path.join(OUT, "report", "manifest-proposal.json")
         os.makedirs(os.path.dirname(manifest), exist_ok=True)
         with open(manifest, "w") as f:
             f.write(params.manifest)

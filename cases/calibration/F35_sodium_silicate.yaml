@@ -32,14 +32,28 @@ factors:
   vb_nl: {low: 20, high: 80}
   theta_deg: {low: 0, high: 30}
 
+# The budget's design: five of the eight corners of the 2^(4-1) half fraction
+# (I = x1 x2 x3 x4) and the centre, 6 points x 2 p_e = 12 DEM runs. The whole half
+# fraction (design.type fractional_factorial) is 18 runs, about 2 h here at 12-13 min per
+# run (two side by side, nice 10, on 2 cores shared with other work); the five are a
+# D-optimal subset of its corners for the linear surface with the centre
+# (det X^T X = 1536, the largest any five of them reach; the first such subset in the
+# half fraction's order that holds the three corners the campaign had run first).
 design:
-  type: fractional_factorial   # 2^(4-1), I = x1 x2 x3 x4, + 1 centre: 9 points x 2 p_e
+  type: points
+  points:
+    - [-1, -1, -1, -1]
+    - [-1, -1, 1, 1]
+    - [-1, 1, -1, 1]
+    - [1, -1, -1, 1]
+    - [1, 1, -1, -1]
   centre_points: 1
 
-# the surrogate's terms (rheology/calibration/responseSurface): the design supports
-# the linear terms and the curvature the centre point measures (one pure-quadratic term)
+# the surrogate's terms (rheology/calibration/responseSurface): six points carry the
+# linear surface (5 terms, 1 residual degree of freedom); the centre's curvature is in
+# that residual (a 'linear+curvature' surface would need a seventh point)
 surrogate:
-  terms: linear+curvature
+  terms: linear
 
 viscometer:
   rates: [0.4, 2, 8.9, 42, 200]

@@ -30,3 +30,17 @@ add_test(NAME workflow.sweepDryRun
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweepDryRun.sh ${CMAKE_SOURCE_DIR}
                  $<TARGET_FILE_DIR:wetgran-dem> ${CMAKE_CURRENT_BINARY_DIR}/sweepDryRun)
 set_tests_properties(workflow.sweepDryRun PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS "chain")
+# The calibration campaign (workflow/calibration.smk, cases/calibration/tiny.yaml; issue
+# 16): known parameters recovered from a flow curve the chain made with them, within the
+# uncertainty the campaign reports. Two cores: RUN_SERIAL.
+add_test(NAME calibration.recoversKnownParameters
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/calibrationTiny.sh ${CMAKE_SOURCE_DIR}
+                 $<TARGET_FILE_DIR:wetgran-dem> ${_chain_lib} ${CMAKE_CURRENT_BINARY_DIR}/calibrationTiny)
+set_tests_properties(calibration.recoversKnownParameters PROPERTIES
+    SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS "chain;foam;calibration" RUN_SERIAL TRUE)
+# Its F35 + sodium silicate preset: the DAG (18 DEM runs and what follows) and the
+# configurations it writes; no DEM run.
+add_test(NAME calibration.dryRun
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/calibrationDryRun.sh ${CMAKE_SOURCE_DIR}
+                 $<TARGET_FILE_DIR:wetgran-dem> ${CMAKE_CURRENT_BINARY_DIR}/calibrationDryRun)
+set_tests_properties(calibration.dryRun PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS "chain;calibration")

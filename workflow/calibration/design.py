@@ -10,6 +10,12 @@ Experiments", chapters 8 and 11):
   I = x_1 x_2 ... x_k (the last factor is the product of the others), resolution k:
   for k = 4 the main effects are free of two-factor interactions. Plus `centre_points`
   runs at x = 0, which measure the curvature the corners cannot.
+- factorial: the full 2^k corners plus `centre_points` centres (main effects and all
+  interactions; the smallest design for two factors).
+- points: the coded points listed in `design.points` (each |x_i| <= 1), plus
+  `centre_points` centres: a subset of one of the designs above where the budget does
+  not allow all of it (e.g. a D-optimal subset of a half fraction's corners, whose
+  choice the preset explains).
 - central_composite: the full 2^k corners, 2k axial points at +-`axial` (1 = face-centred,
   the box is not left) and `centre_points` centres: a full quadratic is estimable.
 
@@ -55,13 +61,24 @@ def _factor_box(preset_file, factors):
     return box
 
 
-def coded_points(kind, k, centre_points, axial=1.0, preset_file="preset"):
+def coded_points(kind, k, centre_points, axial=1.0, preset_file="preset", listed=None):
     """The design in coded units, a list of k-tuples."""
-    if kind == "fractional_factorial":
+    if kind == "points":
+        if not isinstance(listed, list) or not listed:
+            raise DesignError(f"{preset_file}: design.type points needs design.points, a list of coded points")
+        points = []
+        for i, p in enumerate(listed):
+            if not isinstance(p, list) or len(p) != k or not all(isinstance(v, (int, float)) and -1 <= v <= 1 for v in p):
+                raise DesignError(f"{preset_file}: design.points[{i}] = {p}: need {k} coded values in [-1, 1] "
+                                  f"(one per factor, in the order of 'factors')")
+            points.append(tuple(float(v) for v in p))
+    elif kind == "fractional_factorial":
         if k < 3:
             raise DesignError(f"{preset_file}: design.type fractional_factorial needs at least 3 "
                               f"factors (k = {k}); use central_composite")
         points = [c + (math.prod(c),) for c in itertools.product((-1.0, 1.0), repeat=k - 1)]
+    elif kind == "factorial":
+        points = [tuple(c) for c in itertools.product((-1.0, 1.0), repeat=k)]
     elif kind == "central_composite":
         if not (0.0 < axial <= 2.0):
             raise DesignError(f"{preset_file}: design.axial = {axial:g}; allowed (0, 2] "
@@ -72,7 +89,7 @@ def coded_points(kind, k, centre_points, axial=1.0, preset_file="preset"):
                 points.append(tuple(s if j == i else 0.0 for j in range(k)))
     else:
         raise DesignError(f"{preset_file}: design.type = '{kind}'; allowed: "
-                          f"fractional_factorial, central_composite")
+                          f"fractional_factorial, factorial, central_composite, points")
     if not (0 <= centre_points <= 10):
         raise DesignError(f"{preset_file}: design.centre_points = {centre_points}; allowed 0-10")
     # one centre run is enough for a deterministic DEM (same seed: replicates are equal)
@@ -100,7 +117,7 @@ def design(preset_file, preset):
     spec = preset.get("design") or {}
     points = coded_points(str(spec.get("type", "fractional_factorial")), len(box),
                           int(spec.get("centre_points", 1)), float(spec.get("axial", 1.0)),
-                          preset_file)
+                          preset_file, spec.get("points"))
     out = []
     for x in points:
         values = physical(box, x)

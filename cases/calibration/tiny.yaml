@@ -1,0 +1,43 @@
+# The calibration's test preset (ctest calibration.recoversKnownParameters,
+# tests/calibration/calibrationTiny.sh; docs/calibration.md): the whole campaign at the
+# smallest size, on a flow curve the chain itself made with known parameters (`truth`):
+# the tiny DEM run (tiny.toml) at those parameters, carried to F35 + sodium silicate
+# and through a coarse viscometer, is the "rheometer"; the campaign must find them again
+# within the uncertainty it reports. Two factors, a full 2^2 with a centre; mu_r and theta
+# held. Not a result to quote.
+name: tiny
+
+rheometer: truth
+truth:
+  mu_c: 0.38
+  vb_nl: 41
+target: cases/targets/F35_sodium_silicate.toml
+pe: [4000, 8000]
+
+dem:
+  preset: cases/calibration/tiny.toml
+  threads: 1
+  surface_tension: match
+
+factors:
+  mu_c: {low: 0.1, high: 0.5}
+  vb_nl: {low: 20, high: 80}
+fixed:
+  mu_r: 0.0
+  theta_deg: 0.0
+
+design:
+  type: factorial
+  centre_points: 1
+
+surrogate:
+  terms: linear
+
+viscometer:
+  rates: [0.4, 8.9, 200]
+  parameters:
+    nr: 12
+    nz: 12
+    iterations: 600
+
+powerlaw_fit: "--gammadot-min 0.4 --gammadot-max 200"
