@@ -234,7 +234,7 @@ onstart:
           f"target {TARGET}; rheometer {RHEOMETER}; results in {OUT}")
 
 
-localrules: all, configure, configureSpecial, truthRheometer, dimensionless, carry, designTable, surrogate, confirmTable, confirmation, calibrated, report, proposalReport
+localrules: all, configure, configureSpecial, truthRheometer, dimensionless, carry, designTable, surrogate, confirmTable, confirmation, calibrated, report, proposalReport, keepCampaign
 
 
 rule all:
@@ -485,3 +485,17 @@ rule proposalReport:
         with open(manifest, "w") as f:
             f.write(params.manifest)
         shell("python3 {input.script} " + manifest)
+
+
+rule keepCampaign:
+    # the small results to commit (workflow/calibration/keep.py), into keep=DIR
+    # (default OUT/kept): snakemake -s workflow/calibration.smk keepCampaign --config ... keep=DIR
+    input:
+        report=rules.report.output.md,
+        script=os.path.join(SCRIPTS, "keep.py"),
+    output:
+        os.path.join(checkout_path(str(config.get("keep", KEEP))), "commit"),
+    params:
+        keep=checkout_path(str(config.get("keep", KEEP))),
+    shell:
+        "python3 {input.script} {OUT} {params.keep} \"$(git -C {ROOT} describe --always --dirty)\""

@@ -43,7 +43,7 @@ if not os.path.isfile(PRESET_FILE):
 with open(PRESET_FILE) as f:
     C = yaml.safe_load(f)
 # single keys from the command line: --config rheometer=FILE target=FILE out=DIR bin=DIR lib=DIR
-for key in ("rheometer", "target", "out", "bin", "lib"):
+for key in ("rheometer", "target", "out", "bin", "lib", "calibration"):
     if key in config:
         C[key] = str(config[key])
 
@@ -311,6 +311,9 @@ rule report:
         curves=expand(os.path.join(OUT, "viscometer", "pe{pe}", "fit", "flowRule.json"), pe=PE),
         corebox=expand(os.path.join(OUT, "corebox", "{rule}", "fill", "summary.txt"), rule=RULES),
         script=os.path.join(SCRIPTS, "report.py"),
+        # a calibration campaign's result (docs/calibration.md), where the preset names one
+        calibration=[os.path.join(checkout_path(C["calibration"]), "calibration", "calibration.json")]
+        if C.get("calibration") else [],
     output:
         md=os.path.join(OUT, "report", "report.md"),
         html=os.path.join(OUT, "report", "report.html"),
@@ -324,7 +327,8 @@ rule report:
             "coreboxPe": int(C["corebox"].get("rheometer_pe", 4000)),
             "coreboxOptions": C["corebox"].get("options", "-reduced"),
             "viscometerRates": C["viscometer"]["rates"], "powerlawFit": POWERLAW_FIT,
-            "bin": BIN, "lib": LIB}),
+            "bin": BIN, "lib": LIB,
+            "calibration": checkout_path(C["calibration"]) if C.get("calibration") else None}),
         stage=stage("report", 20, os.path.join(LOGS, "report.log")),
     run:
         # the manifest (every path and setting the report names) as a file: it holds the

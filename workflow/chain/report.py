@@ -580,6 +580,12 @@ plot """ + ", ".join(plots) + "\n", png)
         stage = os.path.relpath(log, out).split(os.sep)
         for w in foam_warnings(log):
             warn(f"{stage[0]} {stage[1]} ({stage[-1][4:]})", w)
+    # --- the calibration of the DEM parameters (issue 16), where the preset names a campaign
+    if m.get("calibration"):
+        sys.path.insert(0, os.path.join(m["root"], "workflow", "calibration"))
+        from chainSection import add_calibration_section
+        add_calibration_section(doc, m["calibration"], rep, load, g, pm)
+
     doc.h(2, "Every warning the stages gave")
     doc.table(["stage", "warning"], [[", ".join(st), w] for w, st in warnings.items()] or [["—", "none"]])
 
