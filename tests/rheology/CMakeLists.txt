@@ -18,7 +18,7 @@ wetgran_add_test(test_rheology
 
 # The command end to end (needs the wetgran-fit executable).
 wetgran_add_test(test_wetgran_fit
-  SOURCES test_wetgranFit.cpp test_fitRefusals.cpp test_bandRefusal.cpp test_scaleCommands.cpp
+  SOURCES test_wetgranFit.cpp test_fitRefusals.cpp test_bandRefusal.cpp test_scaleCommands.cpp test_calibrateCommand.cpp
   LIBS wetgran_rheology)
 target_compile_definitions(test_wetgran_fit PRIVATE WETGRAN_FIT_EXE="$<TARGET_FILE:wetgran-fit>")
 add_dependencies(test_wetgran_fit wetgran-fit)
