@@ -14,7 +14,10 @@
 #
 # Results in runs/calibration/NAME/ (or out=DIR). The DEM binary is frozen at the
 # campaign's first start (OUT/bin/wetgran-dem): rebuilding the tree does not rerun a
-# campaign of hours (delete OUT/bin to take the new one). An interrupted campaign
+# campaign of hours (delete OUT/bin to take the new one); a rebuilt wetgran-fit reruns
+# the surrogate and what follows, not the per-point fits and viscometers before it
+# (nor does a rebuilt OpenFOAM library)
+# (delete OUT/fit and OUT/viscometer to redo those). An interrupted campaign
 # continues where it stopped, each DEM run from its checkpoint (workflow/rules/demRuns.smk).
 import json
 import os
@@ -54,6 +57,8 @@ FIT_BIN = checkout_path(C.get("fit_bin", os.path.join("build", "bin")))
 FIT = os.path.join(FIT_BIN, "wetgran-fit")
 LIB = checkout_path(C.get("lib", os.path.join("build", "lib")))
 FOAMLIB = os.path.join(LIB, "libwetgranViscosityModels.so")
+if not os.path.isfile(FOAMLIB):
+    raise WorkflowError(f"calibration: no {FOAMLIB} (build with -DWETGRAN_OPENFOAM=ON, or lib=DIR)")
 TARGET = checkout_path(C["target"])
 RHEOMETER = checkout_path(C["rheometer"])
 DEM_PRESET = checkout_path(C["dem"]["preset"])
@@ -288,7 +293,6 @@ rule dimensionless:
     # |tau|/p = mu(I) + c* Bo over the point's runs at every p_e (docs/rheology.md)
     input:
         fields=lambda w: fields(w.point),
-        fit=FIT,
     output:
         os.path.join(OUT, "fit", "{point}", "dimensionless", "dimensionlessRule.json"),
     log:
@@ -297,14 +301,13 @@ rule dimensionless:
         options=str(C.get("dimensionless_fit", "") or ""),
         out=lambda w: os.path.join(OUT, "fit", w.point, "dimensionless"),
     shell:
-        "{input.fit} dimensionless {input.fields} {params.options} -o {params.out} > {log} 2>&1"
+        "{FIT} dimensionless {input.fields} {params.options} -o {params.out} > {log} 2>&1"
 
 
 rule carry:
     input:
         rule=rules.dimensionless.output,
         target=TARGET,
-        fit=FIT,
     output:
         rule=os.path.join(OUT, "fit", "{point}", "carried", "flowRule"),
         json=os.path.join(OUT, "fit", "{point}", "carried", "flowRule.json"),
@@ -313,7 +316,7 @@ rule carry:
     params:
         out=lambda w: os.path.join(OUT, "fit", w.point, "carried"),
     shell:
-        "{input.fit} carry {input.rule} --target {input.target} -o {params.out} > {log} 2>&1"
+        "{FIT} carry {input.rule} --target {input.target} -o {params.out} > {log} 2>&1"
 
 
 COUETTE = os.path.join(ROOT, "cases", "couetteViscometer")
@@ -329,8 +332,6 @@ rule viscometer:
     input:
         rule=rules.carry.output.rule,
         case=COUETTE_FILES,
-        lib=FOAMLIB,
-        fit=FIT,
     output:
         curve=os.path.join(OUT, "viscometer", "{point}", "pe{pe}", "flowCurve.csv"),
         fit=os.path.join(OUT, "viscometer", "{point}", "pe{pe}", "fit", "flowRule.json"),
@@ -341,7 +342,7 @@ rule viscometer:
         rates=" ".join(str(r) for r in C["viscometer"]["rates"]),
         out=lambda w: os.path.join(OUT, "viscometer", w.point, f"pe{w.pe}"),
     shell:
-        "nice -n 10 {CHAIN_SCRIPTS}/viscometer.sh {ROOT} {LIB} {input.fit} {params.out} {input.rule} {wildcards.pe} "
+        "nice -n 10 {CHAIN_SCRIPTS}/viscometer.sh {ROOT} {LIB} {FIT} {params.out} {input.rule} {wildcards.pe} "
         "'{params.rates}' '{POWERLAW_FIT}' {params.parameters} > {log} 2>&1"
 
 

@@ -42,5 +42,5 @@ set_tests_properties(calibration.recoversKnownParameters PROPERTIES
 # configurations it writes; no DEM run.
 add_test(NAME calibration.dryRun
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/calibrationDryRun.sh ${CMAKE_SOURCE_DIR}
-                 $<TARGET_FILE_DIR:wetgran-dem> ${CMAKE_CURRENT_BINARY_DIR}/calibrationDryRun)
+                 $<TARGET_FILE_DIR:wetgran-dem> ${_chain_lib} ${CMAKE_CURRENT_BINARY_DIR}/calibrationDryRun)
 set_tests_properties(calibration.dryRun PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS "chain;calibration")

@@ -1,24 +1,26 @@
 #!/bin/bash
 # Test: the calibration campaign of F35 + sodium silicate (workflow/calibration.smk,
-# cases/calibration/F35_sodium_silicate.yaml) as a dry run: 9 design points x 2 p_e
-# levels = 18 DEM runs, their viscometers, the surrogate, the confirmation; the
+# cases/calibration/F35_sodium_silicate.yaml) as a dry run: 6 design points x 2 p_e
+# levels = 12 DEM runs, their viscometers, the surrogate, the confirmation; the
 # configurations it writes, which wetgran-dem must accept, carry the design's values and
 # the surface tension that matches the target's Bond number. Runs no DEM.
-#   calibrationDryRun.sh SOURCE_DIR BIN_DIR WORK_DIR
-# Exit 77 (ctest SKIP_RETURN_CODE) without snakemake.
+#   calibrationDryRun.sh SOURCE_DIR BIN_DIR FOAM_LIBDIR WORK_DIR
+# Exit 77 (ctest SKIP_RETURN_CODE) without snakemake or the wetgran OpenFOAM library
+# (the campaign checks for it when it is read).
 set -u
-src=$1; bin=$2; work=$3
+src=$1; bin=$2; lib=$3; work=$4
 command -v snakemake > /dev/null || { echo "SKIPPED: snakemake not installed"; exit 77; }
+[ -f "$lib/libwetgranViscosityModels.so" ] || { echo "SKIPPED: no $lib/libwetgranViscosityModels.so"; exit 77; }
 rm -rf "$work" && mkdir -p "$work"
 flow=(-s "$src/workflow/calibration.smk" --directory "$work" --cores 1)
-values=(preset="$src/cases/calibration/F35_sodium_silicate.yaml" out="$work/out" dem_bin="$bin" fit_bin="$bin")
+values=(preset="$src/cases/calibration/F35_sodium_silicate.yaml" out="$work/out" dem_bin="$bin" fit_bin="$bin" lib="$lib")
 snakemake "${flow[@]}" -n --config "${values[@]}" > "$work/dryrun.log" 2>&1 \
     || { tail -30 "$work/dryrun.log"; echo "FAILED: the campaign's dry run"; exit 1; }
 count() { awk -v r="$1" '$1 == r { print $2; exit }' "$work/dryrun.log"; }
-# 18 design runs + 2 to confirm; 9 + 1 viscometer pairs
-[ "$(count simulate)" = 20 ] || { echo "FAILED: $(count simulate) simulate jobs, expected 20"; exit 1; }
-[ "$(count viscometer)" = 20 ] || { echo "FAILED: $(count viscometer) viscometer jobs, expected 20"; exit 1; }
-corner=muc0.5-mur0.2-vb80-th30
+# 12 design runs + 2 to confirm; 6 + 1 viscometer pairs
+[ "$(count simulate)" = 14 ] || { echo "FAILED: $(count simulate) simulate jobs, expected 14"; exit 1; }
+[ "$(count viscometer)" = 14 ] || { echo "FAILED: $(count viscometer) viscometer jobs, expected 14"; exit 1; }
+corner=muc0.1-mur0.2-vb20-th30
 targets=("$work/out/dem/$corner-pe8000.toml" "$work/out/dem/muc0.3-mur0.1-vb50-th15-pe4000.toml")
 snakemake "${flow[@]}" "${targets[@]}" --config "${values[@]}" > "$work/configure.log" 2>&1 \
     || { tail -30 "$work/configure.log"; echo "FAILED: the campaign's configure rule"; exit 1; }
@@ -28,9 +30,9 @@ done
 t=${targets[0]}
 # gamma = F_c,target d_DEM / (pi d_target^2 cos theta) = pi 0.18e-3 0.072 cos 10 deg x 2e-3 /
 # (pi (0.18e-3)^2 cos 30 deg) = 0.9098 N/m
-if ! { grep -q 'friction_coefficient = 0.5' "$t" && grep -q 'rolling_friction_coefficient = 0.2' "$t" &&
-       grep -q 'bridge_volume_nl = 80' "$t" && grep -q 'contact_angle_deg = 30' "$t" &&
+if ! { grep -q '^friction_coefficient = 0.1$' "$t" && grep -q 'rolling_friction_coefficient = 0.2' "$t" &&
+       grep -q 'bridge_volume_nl = 20' "$t" && grep -q 'contact_angle_deg = 30' "$t" &&
        grep -q 'pressure_kpa = 8.0' "$t" && grep -q 'surface_tension = 0.909' "$t"; }; then
     cat "$t"; echo "FAILED: the design's parameters are not in the configuration"; exit 1
 fi
-echo "calibration: 20 DEM runs in the DAG; 2 configurations checked by wetgran-dem"
+echo "calibration: 14 DEM runs in the DAG; 2 configurations checked by wetgran-dem"
