@@ -290,9 +290,11 @@ def fields(point):
 
 
 rule dimensionless:
-    # |tau|/p = mu(I) + c* Bo over the point's runs at every p_e (docs/rheology.md)
+    # |tau|/p = mu(I) + c* Bo over the point's runs at every p_e (docs/rheology.md); a
+    # c* < 0 refitted with c* = 0 (workflow/calibration/pointRule.sh)
     input:
         fields=lambda w: fields(w.point),
+        script=os.path.join(SCRIPTS, "pointRule.sh"),
     output:
         os.path.join(OUT, "fit", "{point}", "dimensionless", "dimensionlessRule.json"),
     log:
@@ -301,7 +303,7 @@ rule dimensionless:
         options=str(C.get("dimensionless_fit", "") or ""),
         out=lambda w: os.path.join(OUT, "fit", w.point, "dimensionless"),
     shell:
-        "{FIT} dimensionless {input.fields} {params.options} -o {params.out} > {log} 2>&1"
+        "{input.script} {FIT} {params.out} '{params.options}' {input.fields} > {log} 2>&1"
 
 
 rule carry:

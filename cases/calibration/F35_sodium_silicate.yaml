@@ -55,11 +55,14 @@ design:
 surrogate:
   terms: linear
 
+# four speeds over the measured 0.4-200 1/s on a coarser mesh than the case's 40 x 35:
+# 14 sweeps are the campaign's second cost after the DEM, and the DEM's scatter between
+# points, not the viscometer's mesh, limits the surrogate
 viscometer:
-  rates: [0.4, 2, 8.9, 42, 200]
+  rates: [0.4, 3, 25, 200]
   parameters:            # key=value of cases/couetteViscometer/parameters
-    nr: 20
-    nz: 20
-    iterations: 1000
+    nr: 16
+    nz: 16
+    iterations: 800
 
 powerlaw_fit: "--gammadot-min 0.4 --gammadot-max 200"
