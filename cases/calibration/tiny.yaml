@@ -4,7 +4,7 @@
 # the tiny DEM run (tiny.toml) at those parameters, carried to F35 + sodium silicate
 # and through a coarse viscometer, is the "rheometer"; the campaign must find them again
 # within the uncertainty it reports. Two factors, a full 2^2 with a centre; mu_r and theta
-# held. Not a result to quote.
+# held; the flow curves over 8.9-200 1/s. Not a result to quote.
 name: tiny
 
 rheometer: truth
@@ -20,7 +20,7 @@ dem:
   surface_tension: match
 
 factors:
-  mu_c: {low: 0.1, high: 0.5}
+  mu_c: {low: 0.05, high: 0.6}
   vb_nl: {low: 20, high: 80}
 fixed:
   mu_r: 0.0
@@ -33,11 +33,14 @@ design:
 surrogate:
   terms: linear
 
+# the rates where the tiny runs' I lies (their cells reach I ~ 2e-4 to 1.5e-2; F35's
+# I = 0.5 gammadot d / sqrt(p/rho_P) is 5e-4 to 1.5e-2 over 8.9-200 1/s): below, the
+# carried mu(I) is an extrapolation of the runs' scatter
 viscometer:
-  rates: [0.4, 8.9, 200]
+  rates: [8.9, 42, 200]
   parameters:
     nr: 12
     nz: 12
     iterations: 600
 
-powerlaw_fit: "--gammadot-min 0.4 --gammadot-max 200"
+powerlaw_fit: "--gammadot-min 8 --gammadot-max 200"

@@ -107,7 +107,7 @@ def main():
         png = os.path.join(rep, f"flowCurves-pe{pe}.png")
         gnuplot(f"""set logscale xy
 set xlabel "γ̇_g [1/s]"; set ylabel "η_g [Pa s]"; set grid
-set key top right box opaque
+set key bottom left box opaque
 set title "p_e = {pe / 1000:g} kPa"
 Km={level['measured']['K']}; am={level['measured']['alpha']}
 Kc={conf['K'] if confirmed else 1}; ac={conf['alpha'] if confirmed else 1}

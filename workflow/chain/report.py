@@ -582,7 +582,7 @@ plot """ + ", ".join(plots) + "\n", png)
             warn(f"{stage[0]} {stage[1]} ({stage[-1][4:]})", w)
     # --- the calibration of the DEM parameters (issue 16), where the preset names a campaign
     if m.get("calibration"):
-        sys.path.insert(0, os.path.join(m["root"], "workflow", "calibration"))
+        sys.path.append(os.path.join(m["root"], "workflow", "calibration"))
         from chainSection import add_calibration_section
         add_calibration_section(doc, m["calibration"], rep, load, g, pm)
 
