@@ -34,9 +34,9 @@ void runCalibrate(const CalibrateOptions& o) {
             << o.terms << "'\n";
   for (std::size_t q = 0; q < result.factors.size(); ++q) {
     const auto i = static_cast<Eigen::Index>(q);
-    std::cout << "  " << result.factors[q].name << " = " << result.best.physical(i) << " +- "
-              << std::sqrt(result.covariancePhysical(i, i)) << (result.atEdge[q] ? "  (at the box's edge)" : "")
-              << "\n";
+    std::cout << "  " << result.factors[q].name << " = " << result.best.physical(i);
+    if (result.atEdge[q]) std::cout << "  (at the box's edge: bounded there, no standard error)\n";
+    else std::cout << " +- " << std::sqrt(result.covariancePhysical(i, i)) << "\n";
   }
   for (std::size_t q = 0; q < result.levels.size(); ++q) {
     const auto& l = result.levels[q];

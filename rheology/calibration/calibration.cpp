@@ -242,16 +242,9 @@ CalibrationResult calibrate(const DesignTable& design, const RheometerData& meas
 
   // 4. the uncertainty about x* (delta method, Gauss-Newton)
   Eigen::VectorXd r;
-  Eigen::MatrixXd J;
-  residuals(c, xStar, r, &J);
-  const Eigen::MatrixXd M = J.transpose() * J;
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(M);
-  const double floor = 1e-12 * std::max(eig.eigenvalues().maxCoeff(), 1e-300);
-  Eigen::VectorXd inverse = eig.eigenvalues();
-  for (Eigen::Index j = 0; j < inverse.size(); ++j) inverse(j) = 1.0 / std::max(inverse(j), floor);
-  const Eigen::MatrixXd Minv = eig.eigenvectors() * inverse.asDiagonal() * eig.eigenvectors().transpose();
+  Eigen::MatrixXd Jall;
+  residuals(c, xStar, r, &Jall);
   const double s2 = r.squaredNorm() / static_cast<double>(c.measuredPoints - k);
-  c.covarianceData = s2 * Minv;
   // the surfaces' predictions m = (ln K_p, alpha_p) at x*, independent between surfaces
   const Eigen::Index P = static_cast<Eigen::Index>(c.levels.size());
   Eigen::MatrixXd Cm = Eigen::MatrixXd::Zero(2 * P, 2 * P), G = Eigen::MatrixXd::Zero(r.size(), 2 * P);
@@ -266,13 +259,44 @@ CalibrationResult calibrate(const DesignTable& design, const RheometerData& meas
       ++i;
     }
   }
-  const Eigen::MatrixXd A = Minv * J.transpose();
-  c.covarianceSurrogate = A * G * Cm * G.transpose() * A.transpose();
+  // Over the factors in `over`: s^2 (J^T J)^-1 and A G C_m G^T A^T (header), as k x k
+  // matrices with NaN in the rows and columns of the others.
+  auto deltaCovariance = [&](const std::vector<Eigen::Index>& over, Eigen::MatrixXd& data, Eigen::MatrixXd& surrogate) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    data = surrogate = Eigen::MatrixXd::Constant(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(k), nan);
+    if (over.empty()) return;
+    Eigen::MatrixXd J(Jall.rows(), static_cast<Eigen::Index>(over.size()));
+    for (std::size_t q = 0; q < over.size(); ++q) J.col(static_cast<Eigen::Index>(q)) = Jall.col(over[q]);
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(J.transpose() * J);
+    const double floor = 1e-12 * std::max(eig.eigenvalues().maxCoeff(), 1e-300);
+    Eigen::VectorXd inverse = eig.eigenvalues();
+    for (Eigen::Index j = 0; j < inverse.size(); ++j) inverse(j) = 1.0 / std::max(inverse(j), floor);
+    const Eigen::MatrixXd Minv = eig.eigenvectors() * inverse.asDiagonal() * eig.eigenvectors().transpose();
+    const Eigen::MatrixXd A = Minv * J.transpose();
+    const Eigen::MatrixXd Cs = A * G * Cm * G.transpose() * A.transpose();
+    for (std::size_t a = 0; a < over.size(); ++a)
+      for (std::size_t b = 0; b < over.size(); ++b) {
+        data(over[a], over[b]) = s2 * Minv(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b));
+        surrogate(over[a], over[b]) = Cs(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b));
+      }
+  };
+  // The standard errors: over the free factors only (a factor held on the box's edge
+  // is bounded there, not determined: it has none). The directions: over all factors
+  // about x*, the local question which combinations the curves cannot tell apart.
+  std::vector<Eigen::Index> free, all;
+  for (std::size_t j = 0; j < k; ++j) {
+    all.push_back(static_cast<Eigen::Index>(j));
+    if (!c.atEdge[j]) free.push_back(static_cast<Eigen::Index>(j));
+  }
+  deltaCovariance(free, c.covarianceData, c.covarianceSurrogate);
   c.covarianceCoded = c.covarianceData + c.covarianceSurrogate;
+  Eigen::MatrixXd localData, localSurrogate;
+  deltaCovariance(all, localData, localSurrogate);
+  c.covarianceLocal = localData + localSurrogate;
   Eigen::VectorXd half(static_cast<Eigen::Index>(k));
   for (std::size_t j = 0; j < k; ++j) half(static_cast<Eigen::Index>(j)) = design.factors[j].halfWidth();
   c.covariancePhysical = half.asDiagonal() * c.covarianceCoded * half.asDiagonal();
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> directions(c.covarianceCoded);
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> directions(c.covarianceLocal);
   for (Eigen::Index j = static_cast<Eigen::Index>(k) - 1; j >= 0; --j) {
     UncertainDirection d;
     d.coded = directions.eigenvectors().col(j);

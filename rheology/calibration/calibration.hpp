@@ -17,9 +17,11 @@
 //    J_ij = dr_i/dx_j): from the measurement's scatter, s^2 (J^T J)^-1 with
 //    s^2 = S/(n - k); from the surrogate's, A G C_m G^T A^T with A = (J^T J)^-1 J^T,
 //    G = dr/dm and C_m the covariance of the surfaces' predictions m = (ln K_p, alpha_p)
-//    at x*. Their sum, and its eigen-directions: a direction whose standard deviation
-//    exceeds the box's half-width is a combination of parameters the data cannot
-//    separate (docs/calibration.md, "What the data cannot separate").
+//    at x*. Their sum over the free factors gives the standard errors (a factor held on
+//    the box's edge has none: it is bounded, not determined); over all factors, its
+//    eigen-directions: a direction whose standard deviation exceeds the box's
+//    half-width is a combination of parameters the data cannot separate
+//    (docs/calibration.md, "What the data cannot separate").
 // 5. The limits: per p_e level, whether the measured K and alpha lie inside the range the
 //    design's points reach; alpha > 1 (stress falling with rate) no frictional rule gives.
 #include <Eigen/Core>
@@ -72,9 +74,10 @@ struct CalibrationResult {
   std::vector<bool> atEdge;              // per factor: x* on the box's edge
   CalibrationPoint closestDesignPoint;   // the design's own point with the smallest S (its measured K, alpha)
   std::string closestDesignName;
-  Eigen::MatrixXd covarianceCoded, covariancePhysical;  // of x* (data + surrogate)
+  Eigen::MatrixXd covarianceCoded, covariancePhysical;  // of x* (data + surrogate), free factors; NaN for held ones
   Eigen::MatrixXd covarianceData, covarianceSurrogate;  // the two parts, coded
-  std::vector<UncertainDirection> directions;  // eigen-directions of covarianceCoded, largest first
+  Eigen::MatrixXd covarianceLocal;                      // over all factors about x*: the directions' source
+  std::vector<UncertainDirection> directions;  // eigen-directions of covarianceLocal, largest first
   std::vector<std::string> limits;       // what no point of the design reaches, in words
   std::size_t gridPointsPerFactor = 0, iterations = 0;
 };

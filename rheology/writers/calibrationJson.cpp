@@ -13,7 +13,7 @@ nlohmann::json matrix(const Eigen::MatrixXd& m) {
   nlohmann::json rows = nlohmann::json::array();
   for (Eigen::Index i = 0; i < m.rows(); ++i) {
     nlohmann::json row = nlohmann::json::array();
-    for (Eigen::Index j = 0; j < m.cols(); ++j) row.push_back(m(i, j));
+    for (Eigen::Index j = 0; j < m.cols(); ++j) row.push_back(std::isfinite(m(i, j)) ? nlohmann::json(m(i, j)) : nlohmann::json());
     rows.push_back(row);
   }
   return rows;
@@ -47,7 +47,9 @@ nlohmann::json point(const CalibrationResult& c, const CalibrationPoint& p, cons
     nlohmann::json errors = nlohmann::json::object();
     for (std::size_t q = 0; q < c.factors.size(); ++q) {
       const auto i = static_cast<Eigen::Index>(q);
-      errors[c.factors[q].name] = std::sqrt((*covariance)(i, i));
+      // null for a factor held on the box's edge (NaN: bounded there, not determined)
+      const double v = (*covariance)(i, i);
+      errors[c.factors[q].name] = std::isfinite(v) ? nlohmann::json(std::sqrt(v)) : nlohmann::json();
     }
     j["standardErrors"] = errors;
   }
@@ -84,6 +86,7 @@ nlohmann::json calibrationJson(const CalibrationResult& c, const std::optional<D
   best["covarianceCoded"] = matrix(c.covarianceCoded);
   best["covarianceCodedData"] = matrix(c.covarianceData);
   best["covarianceCodedSurrogate"] = matrix(c.covarianceSurrogate);
+  best["covarianceCodedLocal"] = matrix(c.covarianceLocal);
   j["best"] = best;
   j["parameters"] = best["parameters"];  // what the workflow's confirmation run takes
   nlohmann::json directions = nlohmann::json::array();

@@ -27,6 +27,10 @@ def main():
         name, width = factor["name"], factor["high"] - factor["low"]
         value, se = cal["best"]["parameters"][name], cal["best"]["standardErrors"][name]
         off = abs(value - truth[name])
+        if se is None:
+            failures.append(f"{name} = {value:.4g} ended on the box's edge (no standard error); the truth "
+                            f"{truth[name]:.4g} lies inside")
+            continue
         print(f"{name}: calibrated {value:.4g} +- {se:.3g}, truth {truth[name]:.4g}, off by {off:.3g} "
               f"= {off / se if se > 0 else float('inf'):.2f} standard errors (box {factor['low']:g}-{factor['high']:g})")
         if not off <= 2.0 * se:

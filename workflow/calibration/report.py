@@ -134,8 +134,10 @@ plot [0.3:300] {', '.join(design_plots)}{', ' if design_plots else ''}\
     doc.table(["parameter", "calibrated ± standard error", "design's box", "where"], rows)
     doc.p("The standard errors are the delta method's about the minimum (Gauss–Newton): the measurement's scatter "
           "about the calibrated curve plus the surrogate's own uncertainty at that point (its surfaces' coefficient "
-          "covariance, from the design points' scatter about them). Correlations (coded units):")
-    cov = best["covarianceCoded"]
+          "covariance, from the design points' scatter about them), over the factors inside the box; a factor held "
+          "on the box's edge has none (the minimum lies beyond it). Correlations about the best point, all factors "
+          "(coded units):")
+    cov = best["covarianceCodedLocal"]
     corr_rows = []
     for i, a in enumerate(names):
         corr_rows.append([f"`{a}`"] + [g(cov[i][j] / (cov[i][i] * cov[j][j]) ** 0.5, 2) if cov[i][i] > 0 and cov[j][j] > 0
