@@ -142,9 +142,9 @@ CalibrationPoint evaluateCalibration(const CalibrationResult& c, const Eigen::Ve
   for (const auto& level : c.levels) {
     const double lnK = level.lnK.value(x);
     p.K.push_back(std::exp(lnK));
-    p.KError.push_back(std::exp(lnK) * std::sqrt(level.lnK.variance(x)));  // K dlnK
+    p.KError.push_back(std::exp(lnK) * std::sqrt(level.lnK.predictionVariance(x)));  // K dlnK
     p.alpha.push_back(level.alpha.value(x));
-    p.alphaError.push_back(std::sqrt(level.alpha.variance(x)));
+    p.alphaError.push_back(std::sqrt(level.alpha.predictionVariance(x)));
   }
   p.objective = objectiveAt(c, x);
   p.rmsLogEta = std::sqrt(p.objective / static_cast<double>(c.measuredPoints));
@@ -251,8 +251,8 @@ CalibrationResult calibrate(const DesignTable& design, const RheometerData& meas
   Eigen::Index i = 0;
   for (Eigen::Index p = 0; p < P; ++p) {
     const auto& level = c.levels[static_cast<std::size_t>(p)];
-    Cm(2 * p, 2 * p) = level.lnK.variance(xStar);
-    Cm(2 * p + 1, 2 * p + 1) = level.alpha.variance(xStar);
+    Cm(2 * p, 2 * p) = level.lnK.predictionVariance(xStar);
+    Cm(2 * p + 1, 2 * p + 1) = level.alpha.predictionVariance(xStar);
     for (double gd : level.gammadot) {
       G(i, 2 * p) = -1.0;
       G(i, 2 * p + 1) = std::log(gd);

@@ -17,7 +17,8 @@
 //    J_ij = dr_i/dx_j): from the measurement's scatter, s^2 (J^T J)^-1 with
 //    s^2 = S/(n - k); from the surrogate's, A G C_m G^T A^T with A = (J^T J)^-1 J^T,
 //    G = dr/dm and C_m the covariance of the surfaces' predictions m = (ln K_p, alpha_p)
-//    at x*. Their sum over the free factors gives the standard errors (a factor held on
+//    of one DEM run at x* (the surface's own variance plus the design runs' scatter about
+//    it: a run at the calibrated point scatters as theirs did). Their sum over the free factors gives the standard errors (a factor held on
 //    the box's edge has none: it is bounded, not determined); over all factors, its
 //    eigen-directions: a direction whose standard deviation exceeds the box's
 //    half-width is a combination of parameters the data cannot separate
@@ -57,7 +58,7 @@ struct CalibrationPoint {
   Eigen::VectorXd physical;   // in the factors' units
   double objective = 0.0;     // S(x)
   double rmsLogEta = 0.0;     // sqrt(S/n)
-  std::vector<double> K, KError, alpha, alphaError;  // per level: the surfaces at x, +- their standard error
+  std::vector<double> K, KError, alpha, alphaError;  // per level: the surfaces at x, +- one run's prediction error
 };
 
 struct UncertainDirection {

@@ -40,6 +40,12 @@ struct ResponseSurface {
   Eigen::VectorXd gradient(const Eigen::VectorXd& x) const;
   // Variance of the fitted surface at x from its coefficients' covariance, t^T C t.
   double variance(const Eigen::VectorXd& x) const;
+  // Variance of one new run at x about the truth: the surface's plus the design points'
+  // scatter about it, t^T C t + s^2 (the prediction interval; a DEM run at x scatters as
+  // the design's runs did).
+  double predictionVariance(const Eigen::VectorXd& x) const {
+    return variance(x) + residualStandardDeviation * residualStandardDeviation;
+  }
 };
 
 // The terms of `terms` for `factorNames` (their names in termNames).

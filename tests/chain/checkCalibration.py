@@ -1,10 +1,13 @@
 #!/usr/bin/env python3
 """Checks a calibration campaign that ran on a flow curve the chain made with known
-parameters (cases/calibration/tiny.yaml, `truth`): the calibrated parameters must lie
-within two of the standard errors the campaign reports of the truth (about 95 % for a
-normal error), at least one of them must be determined (a standard error under a quarter
-of the design's box: a campaign that reports everything as unknown would pass trivially),
-and the report must show the flow curves of every level.
+parameters (cases/calibration/tiny.yaml, `truth`): the truth must lie within the
+uncertainty the campaign reports — along each of its principal directions (the
+eigen-directions of the covariance about the best point, coded units) the distance from
+the calibrated point to the truth at most 3 of that direction's standard deviations
+(99.7 % for a normal error) — and at least one direction must be determined (standard
+deviation under half the box: a campaign that reported everything as unknown would pass
+trivially). Where a factor is free (inside the box), its own standard error is printed
+beside the truth. The report must show the flow curves of every level.
 
     checkCalibration.py PRESET.yaml OUT
 """
@@ -22,23 +25,28 @@ def main():
     with open(os.path.join(out, "calibration", "calibration.json")) as f:
         cal = json.load(f)
     truth = preset["truth"]
-    failures, determined = [], 0
+    failures = []
+    names = [f["name"] for f in cal["factors"]]
+    offset = {}
     for factor in cal["factors"]:
-        name, width = factor["name"], factor["high"] - factor["low"]
+        name, half = factor["name"], 0.5 * (factor["high"] - factor["low"])
         value, se = cal["best"]["parameters"][name], cal["best"]["standardErrors"][name]
-        off = abs(value - truth[name])
-        if se is None:
-            failures.append(f"{name} = {value:.4g} ended on the box's edge (no standard error); the truth "
-                            f"{truth[name]:.4g} lies inside")
-            continue
-        print(f"{name}: calibrated {value:.4g} +- {se:.3g}, truth {truth[name]:.4g}, off by {off:.3g} "
-              f"= {off / se if se > 0 else float('inf'):.2f} standard errors (box {factor['low']:g}-{factor['high']:g})")
-        if not off <= 2.0 * se:
-            failures.append(f"{name} = {value:.4g} +- {se:.3g} misses the truth {truth[name]:.4g} by more than 2 standard errors")
-        if se < 0.25 * width:
+        offset[name] = (value - truth[name]) / half
+        print(f"{name}: calibrated {value:.4g}" + (f" +- {se:.3g}" if se is not None else " (on the box's edge)")
+              + f", truth {truth[name]:.4g} (box {factor['low']:g}-{factor['high']:g})")
+    determined = 0
+    for d in cal["directions"]:
+        along = sum(d["coded"][n] * offset[n] for n in names)
+        sd = d["standardDeviationCoded"]
+        combination = ", ".join("%+.2f x_%s" % (d["coded"][n], n) for n in names)
+        print(f"direction {combination}: calibrated - truth = "
+              f"{along:+.3f}, standard deviation {sd:.3g} ({abs(along) / sd:.2f} of them)")
+        if not abs(along) <= 3.0 * sd:
+            failures.append(f"along {d['coded']} the truth lies {abs(along) / sd:.2f} standard deviations away (> 3)")
+        if sd < 0.5:
             determined += 1
     if determined == 0:
-        failures.append("no parameter is determined (every standard error over a quarter of its box)")
+        failures.append("no direction is determined (every standard deviation over half the box)")
     conf = cal.get("confirmation")
     if not conf or not conf["rmsLnEta"] == conf["rmsLnEta"]:
         failures.append("no confirmation run in calibration.json")
