@@ -20,7 +20,8 @@ def add_calibration_section(doc, campaign, rep, load, g, pm):
           + ("" if confirmed else "; **its best point is not confirmed yet** (the surrogate's prediction)") + ".")
     best = cal["best"]
     doc.table(["parameter", "calibrated ± standard error", "design's box"],
-              [[f"`{f['name']}`", pm(best["parameters"][f["name"]], best["standardErrors"][f["name"]], 3),
+              [[f"`{f['name']}`", pm(best["parameters"][f["name"]], best["standardErrors"][f["name"]], 3)
+                if best["standardErrors"][f["name"]] is not None else g(best["parameters"][f["name"]], 3),
                 f"{g(f['low'])} – {g(f['high'])}" + (" (at the edge)" if f["atEdge"] else "")]
                for f in cal["factors"]])
     rows = []
