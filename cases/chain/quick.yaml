@@ -31,7 +31,7 @@ viscometer:
 
 corebox:
   rheometer_pe: 4000     # the rheometer's power law at this p_e runs in the core box
-  options: "-cellSize 2 -endTime 0.3"   # Allrun options (2 mm cells; the box fills by ~0.25 s)
+  options: "-cellSize 2 -endTime 0.3"   # Allrun options (2 mm cells, 0.3 s of shot; docs/core-box-filling.md)
 
 # the first-time estimates of each stage's wall time [s] on 2 busy cores (progress
 # lines); after a run, the stage's last measured time is used instead
