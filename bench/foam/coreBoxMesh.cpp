@@ -77,13 +77,21 @@ void CoreBoxMesh::makeCase(double cellSizeMM) {
   const fs::path work(workDir_), from(caseDir_);
   fs::create_directories(work / "system");
   fs::create_directories(work / "constant");
-  fs::create_directories(work / "scripts");
   copyFrom(from / "caseParameters", work / "caseParameters");
-  copyFrom(from / "scripts/makeBlockMeshDict.sh", work / "scripts/makeBlockMeshDict.sh");
+  // The whole folder: the mesh script calls others of it (writeVentMonitors.sh).
+  copyFrom(from / "scripts", work / "scripts");
   copyFrom(from / "system/fvSchemes", work / "system/fvSchemes");
   copyFrom(from / "system/fvSolution", work / "system/fvSolution");
   copyFrom(from / "constant/transportProperties", work / "constant/transportProperties");
   copyFrom(from / "constant/flowRules", work / "constant/flowRules");
+  {
+    // The rules take their granular pressure from Allrun's system/granularPressure: here
+    // interFoam's p ("solver"), the field the benchmark sets before every update.
+    std::ofstream gp(work / "system/granularPressure");
+    gp << "pRef            pRef [1 -1 -2 0 0 0 0] 0;\npMin            pMin [1 -1 -2 0 0 0 0] 0;\n";
+  }
+  // The chain's carried rule is #included from the checkout (cases/coreBoxFilling/constant/flowRules).
+  setenv("WETGRAN_SOURCE_DIR", fs::absolute(from / "../..").lexically_normal().c_str(), 0);
   {
     // The case's controlDict needs Allrun's caseSettings; the mesh needs none of it.
     std::ofstream cd(work / "system/controlDict");
