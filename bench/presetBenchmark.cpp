@@ -99,6 +99,7 @@ PresetBenchResult runPresetBenchmark(const std::string& name, const PresetBenchO
                                      std::ostream& progress) {
   PresetBenchResult result;
   dem::RunConfig config = dem::loadConfig(o.casesDir + "/" + name + ".toml");
+  result.presetConfig = config;
   config.protocol.maxSettleTime = std::min(config.protocol.maxSettleTime, o.maxSettleTime);
   config.threads = o.threads.back();
   config = dem::withResolvedText(config);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "bench/benchReport.hpp"
+#include "dem/config/parameters.hpp"
 
 namespace wetgran::bench {
 
@@ -25,6 +26,7 @@ struct PresetBenchResult {
   SystemFigures figures;
   std::string note;  // what was run: fill/settle steps, simulated times
   double timeStep = 0;  // [s], for the projections (projection.hpp)
+  dem::RunConfig presetConfig;  // as its file has it (the projections' protocol)
   // What the run does every sampling interval of the on-line average (0.05 s, the
   // paper's): the snapshot of the state, its addition to the time average, the snapshot
   // file; medians of a few repetitions [s], and the step time at 1 thread.

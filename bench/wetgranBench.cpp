@@ -15,7 +15,6 @@
 #include "bench/peerBenchmark.hpp"
 #include "bench/presetBenchmark.hpp"
 #include "bench/projection.hpp"
-#include "dem/config/configReader.hpp"
 #include "dem/interaction/pairForceKernel.hpp"
 #include "common/version.hpp"
 
@@ -23,10 +22,18 @@ using namespace wetgran::bench;
 
 namespace {
 
+// The non-empty items of a comma-separated option.
+std::vector<std::string> commaList(const std::string& list) {
+  std::vector<std::string> out;
+  std::stringstream in(list);
+  for (std::string item; std::getline(in, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
 std::vector<int> parseThreads(const std::string& list) {
   std::vector<int> out;
-  std::stringstream in(list);
-  for (std::string item; std::getline(in, item, ',');) {
+  for (const std::string& item : commaList(list)) {
     const int t = std::stoi(item);
     if (t < 1) throw CLI::ValidationError("--threads", "thread counts must be >= 1");
     out.push_back(t);
@@ -130,9 +137,7 @@ int main(int argc, char** argv) {
                       std::to_string(peer.reps) + " runs per code and thread count");
       if (!r.liggghtsRan) notes.push_back(r.liggghtsNote);
     }
-    std::stringstream names(presets);
-    for (std::string name; std::getline(names, name, ',');) {
-      if (name.empty()) continue;
+    for (const std::string& name : commaList(presets)) {
       const std::string file = preset.casesDir + "/" + name + ".toml";
       if (!std::ifstream(file)) {
         notes.push_back(name + ": skipped, " + file + " does not exist");
@@ -142,7 +147,7 @@ int main(int argc, char** argv) {
       rows.insert(rows.end(), r.rows.begin(), r.rows.end());
       figures.push_back(r.figures);
       notes.push_back(name + ": " + r.note);
-      measured.push_back({name, wetgran::dem::loadConfig(file), r.figures.particles, r.timeStep});
+      measured.push_back({name, r.presetConfig, r.figures.particles, r.timeStep});
       presetResults.emplace_back(name, r);
     }
 
@@ -155,11 +160,7 @@ int main(int argc, char** argv) {
     std::cout << "\nper system\n";
     for (const SystemFigures& f : figures) printSystemFigures(std::cout, f);
     for (const auto& [name, r] : presetResults) printAveragingCost(std::cout, name, r);
-    std::vector<std::string> projectNames;
-    std::stringstream toProject(projected);
-    for (std::string name; std::getline(toProject, name, ',');)
-      if (!name.empty()) projectNames.push_back(name);
-    printProjections(std::cout, projectNames, preset.casesDir, measured, rows, peer.threads);
+    printProjections(std::cout, commaList(projected), preset.casesDir, measured, rows, peer.threads);
     std::cout << "\nnotes\n";
     for (const std::string& n : notes) std::cout << "  " << n << "\n";
   } catch (const std::exception& e) {
