@@ -315,11 +315,15 @@ std::size_t DemEngine::bridgeCount() const {
 
 std::size_t DemEngine::memoryBytes() const {
   const Impl& m = *impl_;
-  const std::size_t n = m.p.size(), np = m.list.size();
-  const std::size_t perParticle = 8 + 1 + 3 * 8 + 6 * 24 + 24;  // arrays + reference
+  const std::size_t n = m.p.size();
+  const std::size_t perParticle = 8 + 1 + 3 * 8 + 6 * 24 + 24 + 1;  // arrays, reference, wrap code
   const std::size_t perPair = 4 + 4 + 1 + 24 + 1 + (m.withRolling ? 24 : 0) + (m.withTorsion ? 24 : 0);
-  return n * perParticle + np * perPair + (n + 1) * sizeof(std::size_t) +
-         m.wallList.size() * (4 + 2 + 24);
+  const auto listBytes = [&](const NeighbourList& l, const WallContactList& w) {
+    return l.size() * perPair + l.rowStart.size() * sizeof(std::size_t) + w.size() * (4 + 2 + 24);
+  };
+  // The list and springs before the last rebuild are kept for the next one's carry
+  // (rebuildInRegion), so the list counts twice.
+  return n * perParticle + listBytes(m.list, m.wallList) + listBytes(m.work.oldList, m.work.oldWalls);
 }
 
 std::vector<PairHistory> DemEngine::histories() const {
