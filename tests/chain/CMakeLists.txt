@@ -53,3 +53,9 @@ add_test(NAME calibration.dryRun
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/calibrationDryRun.sh ${CMAKE_SOURCE_DIR}
                  $<TARGET_FILE_DIR:wetgran-dem> ${_chain_lib} ${CMAKE_CURRENT_BINARY_DIR}/calibrationDryRun)
 set_tests_properties(calibration.dryRun PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS "chain;calibration")
+# The paper study (workflow/paperStudy.smk, docs/paper-study.md; issue 13): its figures and
+# table rebuilt from the kept results, the table equal to the committed one, its DAG.
+add_test(NAME paperStudy.figures
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paperStudyFigures.sh ${CMAKE_SOURCE_DIR}
+                 $<TARGET_FILE_DIR:wetgran-fit> ${CMAKE_CURRENT_BINARY_DIR}/paperStudyFigures)
+set_tests_properties(paperStudy.figures PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS "chain;paperStudy")

@@ -1,0 +1,282 @@
+#!/usr/bin/env python3
+"""The numbers and figure data of the paper study (issue 13, docs/paper-study.md).
+
+    paperStudy.py KEEP WORK > table.md
+
+KEEP is the kept-results folder of workflow/paperStudy.smk (cases/paperStudy/results/):
+one folder per run with cells.csv, shearBands.csv, run.log, flowRule.json (mu_m through
+the origin) and flowRule-affine.json (|tau| = mu_m p + c), the two halves of its averaging
+window in KEEP/halves/NAME/{first,second}/, and the piecewise eta(I) fit that
+makeFigures.sh wrote into WORK/NAME-viscosity/flowRule.json. The script prints the
+Markdown tables of docs/paper-study.md and writes the gnuplot data files into WORK.
+
+Every uncertainty is one standard error. Two numbers "agree" when they differ by less
+than two combined standard errors. Only the standard library is used.
+"""
+import csv
+import json
+import math
+import os
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "validation"))
+from bandTable import band_rows, find_parameter, verdict  # noqa: E402
+
+# The runs and what they are, in the paper's words. Fig. 10 shows dry, 4.2 nl 0 deg and
+# 42 nl 20 deg; Figs. 11-13 the rest.
+MATERIALS = [
+    ("dry", "dry"),
+    ("wet-4.2nl-0deg", "V_b 4.2 nl, θ 0°"),
+    ("wet-42nl-0deg", "V_b 42 nl, θ 0°"),
+    ("wet-42nl-10deg", "V_b 42 nl, θ 10°"),
+    ("wet-42nl-20deg", "V_b 42 nl, θ 20°"),
+    ("wet-42nl-0deg-full", "V_b 42 nl, θ 0°, full Willett"),
+]
+CHECKS = [("dry-0.01Hz", "dry at 0.01 Hz (the paper's rate)"), ("dry-sector90", "dry, 90° sector")]
+SHEARED = 0.1  # the sheared zone: gammadot >= 0.1 x its largest value (rule fit, demRuns.smk)
+DENSITY = 2000.0
+
+
+def read_cells(folder):
+    with open(os.path.join(folder, "cells.csv"), newline="") as f:
+        cells = [{k: float(v) for k, v in row.items()} for row in csv.DictReader(f)]
+    good = [c for c in cells if int(c["flags"]) == 0 and math.isfinite(c["eta"])]
+    gmax = max(c["gammadot"] for c in good)
+    return [c for c in good if c["gammadot"] >= SHEARED * gmax]
+
+
+def read_all_cells(folder):
+    """Every cell with enough particles, off the wall layer, finite (flags & 13 == 0)."""
+    with open(os.path.join(folder, "cells.csv"), newline="") as f:
+        cells = [{k: float(v) for k, v in row.items()} for row in csv.DictReader(f)]
+    return [c for c in cells if int(c["flags"]) & 13 == 0]
+
+
+def parameter(path, name):
+    """(value, standard error) of a fitted parameter in a flowRule.json, or None."""
+    if not os.path.exists(path):
+        return None
+    p = find_parameter(json.load(open(path)), [name])
+    return (p["value"], p["standardError"]) if p else None
+
+
+def pm(v, digits=3):
+    if v is None:
+        return "–"
+    return f"{v[0]:.{digits}f} ± {v[1]:.{digits}f}"
+
+
+def agree(a, b):
+    if a is None or b is None:
+        return "–"
+    return "yes" if abs(a[0] - b[0]) <= 2 * math.hypot(a[1], b[1]) else "**no**"
+
+
+def mean_se(xs):
+    n = len(xs)
+    m = sum(xs) / n
+    sd = math.sqrt(sum((x - m) ** 2 for x in xs) / (n - 1)) if n > 1 else float("nan")
+    return m, sd / math.sqrt(n)
+
+
+def band_difference(a, b, key):
+    """Mean over the heights fitted in both runs of a(z) - b(z) for R_c or W [mm], with
+    its standard error: the larger of the scatter's and the fits' own."""
+    rows_b = {round(float(r["z"]), 6): r for r in b}
+    diffs, errs = [], []
+    for r in a:
+        o = rows_b.get(round(float(r["z"]), 6))
+        if o:
+            diffs.append(1e3 * (float(r[key]) - float(o[key])))
+            errs.append(1e3 * math.hypot(float(r[key + "Error"]), float(o[key + "Error"])))
+    if len(diffs) < 2:
+        return None
+    m, se = mean_se(diffs)
+    return m, max(se, math.sqrt(sum(e * e for e in errs)) / len(errs))
+
+
+def band_mean(rows, key):
+    return mean_se([1e3 * float(r[key]) for r in rows]) if len(rows) > 1 else None
+
+
+def cohesion_at_dry_friction(cells, mu):
+    """c of |tau| = mu_dry p + c: the upward shift of the dry line (paper Fig. 10)."""
+    return mean_se([c["tau"] - mu * c["p"] for c in cells])
+
+
+def below_line(cells, mu, c, p_split=100.0):
+    """The mean residual tau - (mu p + c) [Pa] below and above p_split, and the fraction
+    of cells below the line at p < p_split (paper: wet data drop below it there)."""
+    lo = [x["tau"] - (mu * x["p"] + c) for x in cells if x["p"] < p_split]
+    hi = [x["tau"] - (mu * x["p"] + c) for x in cells if x["p"] >= p_split]
+    frac = sum(1 for r in lo if r < 0) / len(lo) if lo else float("nan")
+    return (mean_se(lo) if len(lo) > 1 else None), (mean_se(hi) if len(hi) > 1 else None), frac, len(lo)
+
+
+def log_bins(cells, lo=1e-4, hi=1.0, per_decade=4):
+    """Median ln(eta) per logarithmic bin of I: {bin: (median ln eta, count)}."""
+    bins = {}
+    for c in cells:
+        if c["I"] <= 0:
+            continue
+        k = math.floor(per_decade * math.log10(c["I"] / lo))
+        bins.setdefault(k, []).append(math.log(c["eta"]))
+    out = {}
+    for k, v in bins.items():
+        v.sort()
+        out[k] = (v[len(v) // 2], len(v))
+    return out
+
+
+def viscosity_ratio(wet, dry, min_count=3):
+    """eta_wet / eta_dry at equal I: the geometric mean over the I bins both runs fill
+    (at least min_count cells each) of the ratio of their median eta, with its error."""
+    bw, bd = log_bins(wet), log_bins(dry)
+    logs = [bw[k][0] - bd[k][0] for k in bw if k in bd and bw[k][1] >= min_count and bd[k][1] >= min_count]
+    if len(logs) < 2:
+        return None
+    m, se = mean_se(logs)
+    return math.exp(m), math.exp(m) * se, len(logs)
+
+
+def write_dat(path, header, rows):
+    with open(path, "w") as f:
+        f.write("# " + header + "\n")
+        for r in rows:
+            f.write(" ".join(f"{x:.6g}" for x in r) + "\n")
+
+
+def write_band(path, rows):
+    write_dat(path, "z[mm] Rc[mm] RcErr W WErr",
+              [tuple(1e3 * float(b[k]) for k in ("z", "Rc", "RcError", "W", "WError")) for b in rows])
+
+
+def main(keep, work):
+    os.makedirs(work, exist_ok=True)
+    runs = {}
+    for name, label in MATERIALS + CHECKS:
+        folder = os.path.join(keep, name)
+        if not os.path.isdir(folder):
+            continue
+        r = {"label": label, "folder": folder, "cells": read_cells(folder), "band": band_rows(folder),
+             "verdict": verdict(folder),
+             "mu": parameter(os.path.join(folder, "flowRule.json"), "muM"),
+             "muAffine": parameter(os.path.join(folder, "flowRule-affine.json"), "muM"),
+             "c": parameter(os.path.join(folder, "flowRule-affine.json"), "c")}
+        visc = os.path.join(work, name + "-viscosity", "flowRule.json")
+        r["alpha"] = [parameter(visc, f"alpha{k}") for k in (1, 2)]
+        r["break"] = parameter(visc, "break1")
+        r["halves"] = {}
+        for h in ("first", "second"):
+            hf = os.path.join(keep, "halves", name, h)
+            if os.path.isdir(hf):
+                r["halves"][h] = {"band": band_rows(hf),
+                                  "mu": parameter(os.path.join(hf, "fit", "flowRule.json"), "muM")
+                                  or mu_from_log(os.path.join(hf, "fit-origin.log"))}
+        runs[name] = r
+        write_dat(os.path.join(work, name + "-cells.dat"), "p[Pa] tau[Pa] gammadot[1/s] I eta[Pa s] r[mm] z[mm]",
+                  [(c["p"], c["tau"], c["gammadot"], c["I"], c["eta"], 1e3 * c["r"], 1e3 * c["z"]) for c in r["cells"]])
+        write_band(os.path.join(work, name + "-band.dat"), r["band"])
+        for h, half in r["halves"].items():
+            write_band(os.path.join(work, f"{name}-{h}-band.dat"), half["band"])
+        write_dat(os.path.join(work, name + "-field.dat"), "r[mm] z[mm] gammadot[1/s] (every cell but the wall's)",
+                  [(1e3 * c["r"], 1e3 * c["z"], c["gammadot"]) for c in read_all_cells(folder)])
+    if "dry" not in runs:
+        raise SystemExit(f"{keep}/dry: the dry run's results are missing; nothing to compare with")
+    dry = runs["dry"]
+    mu_dry = dry["mu"][0]
+
+    print("## The runs\n")
+    print("| run | material | verdict | cells | μ_m (origin) | affine μ_m | affine c [Pa] | "
+          "R_c bottom / surface [mm] | W surface [mm] | α (low I) | α (high I) | I at the break |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for name, r in runs.items():
+        b = r["band"]
+        rc = f"{1e3 * float(b[0]['Rc']):.1f} / {1e3 * float(b[-1]['Rc']):.1f}" if b else "no fit"
+        w = f"{1e3 * float(b[-1]['W']):.1f} ± {1e3 * float(b[-1]['WError']):.1f}" if b else "–"
+        brk = f"{r['break'][0]:.2g} ± {r['break'][1]:.1g}" if r["break"] else "–"
+        print(f"| {name} | {r['label']} | {r['verdict']} | {len(r['cells'])} | {pm(r['mu'])} | {pm(r['muAffine'])} | "
+              f"{pm(r['c'], 2)} | {rc} | {w} | {pm(r['alpha'][0], 2)} | {pm(r['alpha'][1], 2)} | {brk} |")
+
+    print("\n## Is the experiment sound?\n")
+    print("| check | a | b | a − b | agree |")
+    print("|---|---|---|---|---|")
+    for name, r in runs.items():
+        h = r["halves"]
+        if "first" in h and "second" in h:
+            print(f"| {name}: μ_m, first against second half of the window | {pm(h['first']['mu'])} | "
+                  f"{pm(h['second']['mu'])} | | {agree(h['first']['mu'], h['second']['mu'])} |")
+            d = band_difference(h["first"]["band"], h["second"]["band"], "Rc")
+            print(f"| {name}: R_c(z), first against second half [mm] | | | {pm(d, 2)} | "
+                  f"{agree(d, (0.0, 0.0)) if d else '–'} |")
+    for name, what in (("dry-0.01Hz", "0.01 Hz against 0.1 Hz"), ("dry-sector90", "90° against 30° sector")):
+        if name in runs:
+            r = runs[name]
+            print(f"| dry, {what}: μ_m | {pm(r['mu'])} | {pm(dry['mu'])} | | {agree(r['mu'], dry['mu'])} |")
+            d = band_difference(r["band"], dry["band"], "Rc")
+            print(f"| dry, {what}: R_c(z) [mm] | | | {pm(d, 2)} | {agree(d, (0.0, 0.0)) if d else '–'} |")
+            d = band_difference(r["band"], dry["band"], "W")
+            print(f"| dry, {what}: W(z) [mm] | | | {pm(d, 2)} | {agree(d, (0.0, 0.0)) if d else '–'} |")
+
+    print("\n## Wet against dry\n")
+    print("| material | c at the dry μ_m [Pa] | τ − (μ_m p + c), p < 100 Pa [Pa] | same, p ≥ 100 Pa [Pa] | "
+          "cells below the line at p < 100 Pa | η_wet/η_dry at equal I | ΔR_c(z) [mm] | ΔW(z) [mm] | "
+          "mean W [mm] |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    wd = band_mean(dry["band"], "W")
+    print(f"| dry | {pm(cohesion_at_dry_friction(dry['cells'], mu_dry), 2)} | | | | 1 | 0 | 0 | {pm(wd, 1)} |")
+    for name, _ in MATERIALS[1:]:
+        if name not in runs:
+            continue
+        r = runs[name]
+        c0 = cohesion_at_dry_friction(r["cells"], mu_dry)
+        lo = hi = None
+        frac, nlo = float("nan"), 0
+        if r["muAffine"] and r["c"]:
+            lo, hi, frac, nlo = below_line(r["cells"], r["muAffine"][0], r["c"][0])
+        ratio = viscosity_ratio(r["cells"], dry["cells"])
+        rat = f"{ratio[0]:.2f} ± {ratio[1]:.2f} ({ratio[2]} bins)" if ratio else "–"
+        dr = band_difference(r["band"], dry["band"], "Rc")
+        dw = band_difference(r["band"], dry["band"], "W")
+        print(f"| {name} | {pm(c0, 2)} | {pm(lo, 2)} | {pm(hi, 2)} | {100 * frac:.0f} % of {nlo} | {rat} | "
+              f"{pm(dr, 2)} | {pm(dw, 2)} | {pm(band_mean(r['band'], 'W'), 1)} |")
+
+    simple, full = runs.get("wet-42nl-0deg"), runs.get("wet-42nl-0deg-full")
+    if simple and full:
+        print("\n## Willett's simple form (Eq. 11) against the full one, V_b 42 nl, θ 0°\n")
+        print("| quantity | simple | full | full − simple | agree |")
+        print("|---|---|---|---|---|")
+        for key, what, digits in (("mu", "μ_m (origin)", 3), ("muAffine", "affine μ_m", 3), ("c", "affine c [Pa]", 2)):
+            a, b = simple[key], full[key]
+            d = (b[0] - a[0], math.hypot(a[1], b[1])) if a and b else None
+            print(f"| {what} | {pm(a, digits)} | {pm(b, digits)} | {pm(d, digits)} | {agree(a, b)} |")
+        for key, what in (("Rc", "R_c(z) [mm]"), ("W", "W(z) [mm]")):
+            d = band_difference(full["band"], simple["band"], key)
+            print(f"| {what} | | | {pm(d, 2)} | {agree(d, (0.0, 0.0)) if d else '–'} |")
+        ratio = viscosity_ratio(full["cells"], simple["cells"])
+        if ratio:
+            print(f"| η_full/η_simple at equal I | | | {ratio[0]:.2f} ± {ratio[1]:.2f} ({ratio[2]} bins) | "
+                  f"{agree((ratio[0], ratio[1]), (1.0, 0.0))} |")
+
+    # The lines of Figs. 8 and 10 for gnuplot: name mu c (the affine fit for the wet runs).
+    with open(os.path.join(work, "lines.dat"), "w") as f:
+        for name, r in runs.items():
+            mu, c = (r["muAffine"][0], r["c"][0]) if name.startswith("wet") and r["c"] else (r["mu"][0], 0.0)
+            f.write(f"{name} {mu:.6g} {c:.6g}\n")
+
+
+def mu_from_log(path):
+    """mu_m and its error from a fit-origin.log (the muM row of its Markdown table)."""
+    if not os.path.exists(path):
+        return None
+    for line in open(path):
+        cols = [c.strip() for c in line.split("|")]
+        if len(cols) > 3 and cols[1] == "muM":
+            return float(cols[2]), float(cols[3])
+    return None
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 3:
+        raise SystemExit(__doc__)
+    main(sys.argv[1], sys.argv[2])
