@@ -2,13 +2,14 @@
 # the paper's cell in a 30 degree periodic sector (cases/paperStudy/sector30.toml), dry,
 # V_b = 4.2 nl theta 0, V_b = 42 nl theta 0, 10, 20 degrees (the set of its Figs. 10-13)
 # and 42 nl theta 0 with the full Willett form; the dry case also at the paper's own
-# 0.01 Hz (sector30_0.01Hz.toml) and as a 90 degree sector (sector90.toml). Each run is
+# 0.01 Hz (sector30_0.01Hz.toml), as a 90 degree sector (sector90.toml) and poured with
+# another seed (how far a number moves from one packing to the next). Each run is
 # simulated (resumed after an interruption), fitted, its averaging window split in two
 # halves that are coarse-grained and fitted again (is the window steady?), and its small
 # results kept in the repository (cases/paperStudy/results/), from which the figures and
 # the side-by-side table of docs/paper-study.md are made (scripts/paperStudy/).
 #
-#   snakemake -s workflow/paperStudy.smk --cores 2        # the whole study (about 1.5 h on 2 idle cores)
+#   snakemake -s workflow/paperStudy.smk --cores 2        # the whole study (about 1.5 h on 2 cores)
 #   snakemake -s workflow/paperStudy.smk --cores 2 -n     # what would run
 #   snakemake -s workflow/paperStudy.smk --cores 2 figures  # figures + table from the kept results only
 #
@@ -24,16 +25,18 @@ KEEP = config.get("keep", os.path.join(STUDY, "results"))
 DOCS = config.get("docs", os.path.join(ROOT, "docs", "paper-study"))
 THREADS = int(config.get("threads", 1))
 
-# name -> (base preset in cases/paperStudy/, capillary law, V_b [nl], theta [deg])
+# name -> (base preset in cases/paperStudy/, capillary law, V_b [nl], theta [deg], seed;
+# None: the preset's)
 RUNS_OF = {
-    "dry": ("sector30.toml", "none", 0, 0),
-    "wet-4.2nl-0deg": ("sector30.toml", "willett_simple", 4.2, 0),
-    "wet-42nl-0deg": ("sector30.toml", "willett_simple", 42, 0),
-    "wet-42nl-10deg": ("sector30.toml", "willett_simple", 42, 10),
-    "wet-42nl-20deg": ("sector30.toml", "willett_simple", 42, 20),
-    "wet-42nl-0deg-full": ("sector30.toml", "willett_full", 42, 0),
-    "dry-0.01Hz": ("sector30_0.01Hz.toml", "none", 0, 0),
-    "dry-sector90": ("sector90.toml", "none", 0, 0),
+    "dry": ("sector30.toml", "none", 0, 0, None),
+    "wet-4.2nl-0deg": ("sector30.toml", "willett_simple", 4.2, 0, None),
+    "wet-42nl-0deg": ("sector30.toml", "willett_simple", 42, 0, None),
+    "wet-42nl-10deg": ("sector30.toml", "willett_simple", 42, 10, None),
+    "wet-42nl-20deg": ("sector30.toml", "willett_simple", 42, 20, None),
+    "wet-42nl-0deg-full": ("sector30.toml", "willett_full", 42, 0, None),
+    "dry-0.01Hz": ("sector30_0.01Hz.toml", "none", 0, 0, None),
+    "dry-sector90": ("sector90.toml", "none", 0, 0, None),
+    "dry-seed2": ("sector30.toml", "none", 0, 0, 2),
 }
 NAMES = list(RUNS_OF)
 # The averaging window of each base (shear time, s): the halves split it in the middle.
@@ -44,12 +47,12 @@ wildcard_constraints:
 
 
 def preset(name):
-    return os.path.join(STUDY, RUNS_OF[name][0]), None, THREADS
+    return os.path.join(STUDY, RUNS_OF[name][0]), RUNS_OF[name][4], THREADS
 
 
 def overrides(name):
     """The material over the base preset, as TOML (docs/configuration.md)."""
-    _, law, vb, theta = RUNS_OF[name]
+    _, law, vb, theta, _ = RUNS_OF[name]
     if law == "none":
         return '[material.capillary]\nlaw = "none"\n'
     return (f'[material.capillary]\nlaw = "{law}"\n'

@@ -104,11 +104,11 @@ do for [fmt in "png svg"] {
        band("wet-42nl-0deg-full") using ($2+$4):1 with lines dt 2 lc rgb "#d62728" notitle
   unset multiplot
 
-  # The checks: the dry band at 0.01 Hz, in the 90 degree sector, and in the halves of the window.
+  # The checks: the dry band with another seed, at 0.01 Hz, in the 90 degree sector, and in the halves of the window.
   if (fmt eq "png") { set terminal pngcairo size 800,1000 font "sans,11" noenhanced } else { set terminal svg size 800,1000 font "sans,11" noenhanced }
   set output out."/checks-dry-band.".fmt
   set multiplot layout 2,1
-  checks = "dry dry-0.01Hz dry-sector90 dry-first dry-second"
+  checks = "dry dry-seed2 dry-0.01Hz dry-sector90 dry-first dry-second"
   set xlabel "z [mm]"; set ylabel "R_c [mm]"; set key top right
   plot for [k=1:words(checks)] band(word(checks, k)) using 1:2:3 with yerrorlines lw 2 pt (k+5) lc k title word(checks, k)
   set ylabel "W [mm]"; set key top left

@@ -32,7 +32,8 @@ MATERIALS = [
     ("wet-42nl-20deg", "V_b 42 nl, θ 20°"),
     ("wet-42nl-0deg-full", "V_b 42 nl, θ 0°, full Willett"),
 ]
-CHECKS = [("dry-0.01Hz", "dry at 0.01 Hz (the paper's rate)"), ("dry-sector90", "dry, 90° sector")]
+CHECKS = [("dry-0.01Hz", "dry at 0.01 Hz (the paper's rate)"), ("dry-sector90", "dry, 90° sector"),
+          ("dry-seed2", "dry, poured with another seed")]
 SHEARED = 0.1  # the sheared zone: gammadot >= 0.1 x its largest value (rule fit, demRuns.smk)
 DENSITY = 2000.0
 
@@ -209,7 +210,8 @@ def main(keep, work):
             d = band_difference(h["first"]["band"], h["second"]["band"], "Rc")
             print(f"| {name}: R_c(z), first against second half [mm] | | | {pm(d, 2)} | "
                   f"{agree(d, (0.0, 0.0)) if d else '–'} |")
-    for name, what in (("dry-0.01Hz", "0.01 Hz against 0.1 Hz"), ("dry-sector90", "90° against 30° sector")):
+    for name, what in (("dry-0.01Hz", "0.01 Hz against 0.1 Hz"), ("dry-sector90", "90° against 30° sector"),
+                       ("dry-seed2", "seed 2 against the preset's seed")):
         if name in runs:
             r = runs[name]
             print(f"| dry, {what}: μ_m | {pm(r['mu'])} | {pm(dry['mu'])} | | {agree(r['mu'], dry['mu'])} |")

@@ -30,7 +30,7 @@ study=(-s "$src/workflow/paperStudy.smk" --directory "$work" --cores 1
 snakemake "${study[@]}" -n > "$work/dryrun.log" 2>&1 \
     || { tail -30 "$work/dryrun.log"; echo "FAILED: the study's dry run"; exit 1; }
 jobs=$(awk '$1 == "simulate" { print $2; exit }' "$work/dryrun.log")
-[ "$jobs" = 8 ] || { echo "FAILED: $jobs simulate jobs in the DAG, expected 8"; exit 1; }
+[ "$jobs" = 9 ] || { echo "FAILED: $jobs simulate jobs in the DAG, expected 9"; exit 1; }
 snakemake "${study[@]}" --until configure > "$work/configure.log" 2>&1 \
     || { tail -30 "$work/configure.log"; echo "FAILED: the study's configure rule"; exit 1; }
 for t in "$work"/runs/*.toml; do
@@ -38,10 +38,11 @@ for t in "$work"/runs/*.toml; do
 done
 grep -q 'law = "willett_full"' "$work/runs/wet-42nl-0deg-full.toml" \
     || { echo "FAILED: the full-Willett run does not use willett_full"; exit 1; }
+grep -q 'seed = 2' "$work/runs/dry-seed2.toml" || { echo "FAILED: dry-seed2 has no seed 2"; exit 1; }
 
 mkdir -p "$work/empty"
 if "$src/scripts/paperStudy/makeFigures.sh" "$work/empty" "$work/docs-empty" "$bin" > "$work/empty.log" 2>&1 \
    || ! grep -q "$work/empty/dry" "$work/empty.log"; then
     cat "$work/empty.log"; echo "FAILED: a folder without the dry run was not refused by name"; exit 1
 fi
-echo "paper study: 9 figures (PNG, SVG) and the table rebuilt from the kept results; 8 runs in the DAG"
+echo "paper study: 9 figures (PNG, SVG) and the table rebuilt from the kept results; 9 runs in the DAG"
