@@ -1,8 +1,8 @@
 # The paper's study (Schwarze et al. 2013, section 4; issue 13) as a Snakemake campaign:
 # the paper's cell in a 30 degree periodic sector (cases/paperStudy/sector30.toml), dry,
 # V_b = 4.2 nl theta 0, V_b = 42 nl theta 0, 10, 20 degrees (the set of its Figs. 10-13)
-# and 42 nl theta 0 with the full Willett form; the dry case also at the paper's own
-# 0.01 Hz (sector30_0.01Hz.toml), as a 90 degree sector (sector90.toml) and poured with
+# and 42 nl theta 0 with the full Willett form; the dry case and 4.2 nl theta 0 also at the
+# paper's own 0.01 Hz (sector30_0.01Hz.toml), the dry case as a 90 degree sector (sector90.toml) and poured with
 # another seed (how far a number moves from one packing to the next). Each run is
 # simulated (resumed after an interruption), fitted, its averaging window split in two
 # halves that are coarse-grained and fitted again (is the window steady?), and its small
@@ -35,6 +35,7 @@ RUNS_OF = {
     "wet-42nl-20deg": ("sector30.toml", "willett_simple", 42, 20, None),
     "wet-42nl-0deg-full": ("sector30.toml", "willett_full", 42, 0, None),
     "dry-0.01Hz": ("sector30_0.01Hz.toml", "none", 0, 0, None),
+    "wet-4.2nl-0deg-0.01Hz": ("sector30_0.01Hz.toml", "willett_simple", 4.2, 0, None),
     "dry-sector90": ("sector90.toml", "none", 0, 0, None),
     "dry-seed2": ("sector30.toml", "none", 0, 0, 2),
 }

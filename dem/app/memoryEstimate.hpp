@@ -16,9 +16,11 @@
 namespace wetgran::dem::app {
 
 // Bytes per particle, measured: the engine's own count (DemEngine::memoryBytes(): particle
-// arrays, neighbour list, histories) is 355 B per particle on the peer slab
-// (docs/performance.md), plus the list's slack and the output buffers.
-inline constexpr double bytesPerParticle = 400.0;
+// arrays, neighbour list and the list kept from the previous rebuild for the carry,
+// histories) is 356 B per particle on the dry peer slab and 396 B on the wet one (bridges
+// outlive contacts: more pairs; `wetgran-bench --nrep 1 --presets ''`, 2026-12-21), plus the
+// list's slack and the output buffers.
+inline constexpr double bytesPerParticle = 450.0;
 
 // Free particles (as the cell fills them) and the glued wall particles (rings of the
 // bottom and both cylinders, up to twice the fill height) of `config`.

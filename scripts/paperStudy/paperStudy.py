@@ -20,6 +20,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "validation"))
+from analyseFields import through_origin  # noqa: E402
 from bandTable import band_rows, find_parameter, verdict  # noqa: E402
 
 # The runs and what they are, in the paper's words. Fig. 10 shows dry, 4.2 nl 0 deg and
@@ -32,7 +33,8 @@ MATERIALS = [
     ("wet-42nl-20deg", "V_b 42 nl, θ 20°"),
     ("wet-42nl-0deg-full", "V_b 42 nl, θ 0°, full Willett"),
 ]
-CHECKS = [("dry-0.01Hz", "dry at 0.01 Hz (the paper's rate)"), ("dry-sector90", "dry, 90° sector"),
+CHECKS = [("dry-0.01Hz", "dry at 0.01 Hz (the paper's rate)"),
+          ("wet-4.2nl-0deg-0.01Hz", "V_b 4.2 nl, θ 0° at 0.01 Hz"), ("dry-sector90", "dry, 90° sector"),
           ("dry-seed2", "dry, poured with another seed")]
 SHEARED = 0.1  # the sheared zone: gammadot >= 0.1 x its largest value (rule fit, demRuns.smk)
 DENSITY = 2000.0
@@ -162,8 +164,12 @@ def main(keep, work):
         r = {"label": label, "folder": folder, "cells": read_cells(folder), "band": band_rows(folder),
              "verdict": verdict(folder),
              "mu": parameter(os.path.join(folder, "flowRule.json"), "muM"),
-             "muAffine": parameter(os.path.join(folder, "flowRule-affine.json"), "muM"),
-             "c": parameter(os.path.join(folder, "flowRule-affine.json"), "c")}
+             # wetgran-fit refuses a negative cohesion and writes no rule; its log still
+             # holds the fitted values (the dry runs: c < 0 by a fraction of a pascal).
+             "muAffine": parameter(os.path.join(folder, "flowRule-affine.json"), "muM")
+             or from_log(os.path.join(folder, "fit-affine.log"), "muM"),
+             "c": parameter(os.path.join(folder, "flowRule-affine.json"), "c")
+             or from_log(os.path.join(folder, "fit-affine.log"), "c")}
         visc = os.path.join(work, name + "-viscosity", "flowRule.json")
         r["alpha"] = [parameter(visc, f"alpha{k}") for k in (1, 2)]
         r["break"] = parameter(visc, "break1")
@@ -173,7 +179,7 @@ def main(keep, work):
             if os.path.isdir(hf):
                 r["halves"][h] = {"band": band_rows(hf),
                                   "mu": parameter(os.path.join(hf, "fit", "flowRule.json"), "muM")
-                                  or mu_from_log(os.path.join(hf, "fit-origin.log"))}
+                                  or from_log(os.path.join(hf, "fit-origin.log"), "muM")}
         runs[name] = r
         write_dat(os.path.join(work, name + "-cells.dat"), "p[Pa] tau[Pa] gammadot[1/s] I eta[Pa s] r[mm] z[mm]",
                   [(c["p"], c["tau"], c["gammadot"], c["I"], c["eta"], 1e3 * c["r"], 1e3 * c["z"]) for c in r["cells"]])
@@ -185,7 +191,6 @@ def main(keep, work):
     if "dry" not in runs:
         raise SystemExit(f"{keep}/dry: the dry run's results are missing; nothing to compare with")
     dry = runs["dry"]
-    mu_dry = dry["mu"][0]
 
     print("## The runs\n")
     print("| run | material | verdict | cells | μ_m (origin) | affine μ_m | affine c [Pa] | "
@@ -199,49 +204,109 @@ def main(keep, work):
         print(f"| {name} | {r['label']} | {r['verdict']} | {len(r['cells'])} | {pm(r['mu'])} | {pm(r['muAffine'])} | "
               f"{pm(r['c'], 2)} | {rc} | {w} | {pm(r['alpha'][0], 2)} | {pm(r['alpha'][1], 2)} | {brk} |")
 
-    print("\n## Is the experiment sound?\n")
-    print("| check | a | b | a − b | agree |")
-    print("|---|---|---|---|---|")
+    # The windows' halves: per run the first minus the second half, then over all runs
+    # whether they drift one way (steady: the mean is zero within its error) and how far
+    # a whole window's value moves with the time it is averaged over (sd_time: half the
+    # rms difference of the halves, pooled over the runs).
+    halves = {k: [] for k in ("mu", "Rc", "W")}
+    print("\n## Is the window steady? First against second half\n")
+    print("| run | μ_m first | μ_m second | Δμ_m | ΔR_c(z) [mm] | ΔW(z) [mm] |")
+    print("|---|---|---|---|---|---|")
     for name, r in runs.items():
         h = r["halves"]
-        if "first" in h and "second" in h:
-            print(f"| {name}: μ_m, first against second half of the window | {pm(h['first']['mu'])} | "
-                  f"{pm(h['second']['mu'])} | | {agree(h['first']['mu'], h['second']['mu'])} |")
-            d = band_difference(h["first"]["band"], h["second"]["band"], "Rc")
-            print(f"| {name}: R_c(z), first against second half [mm] | | | {pm(d, 2)} | "
-                  f"{agree(d, (0.0, 0.0)) if d else '–'} |")
-    for name, what in (("dry-0.01Hz", "0.01 Hz against 0.1 Hz"), ("dry-sector90", "90° against 30° sector"),
-                       ("dry-seed2", "seed 2 against the preset's seed")):
-        if name in runs:
-            r = runs[name]
-            print(f"| dry, {what}: μ_m | {pm(r['mu'])} | {pm(dry['mu'])} | | {agree(r['mu'], dry['mu'])} |")
-            d = band_difference(r["band"], dry["band"], "Rc")
-            print(f"| dry, {what}: R_c(z) [mm] | | | {pm(d, 2)} | {agree(d, (0.0, 0.0)) if d else '–'} |")
-            d = band_difference(r["band"], dry["band"], "W")
-            print(f"| dry, {what}: W(z) [mm] | | | {pm(d, 2)} | {agree(d, (0.0, 0.0)) if d else '–'} |")
-
-    print("\n## Wet against dry\n")
-    print("| material | c at the dry μ_m [Pa] | τ − (μ_m p + c), p < 100 Pa [Pa] | same, p ≥ 100 Pa [Pa] | "
-          "cells below the line at p < 100 Pa | η_wet/η_dry at equal I | ΔR_c(z) [mm] | ΔW(z) [mm] | "
-          "mean W [mm] |")
-    print("|---|---|---|---|---|---|---|---|---|")
-    wd = band_mean(dry["band"], "W")
-    print(f"| dry | {pm(cohesion_at_dry_friction(dry['cells'], mu_dry), 2)} | | | | 1 | 0 | 0 | {pm(wd, 1)} |")
-    for name, _ in MATERIALS[1:]:
-        if name not in runs:
+        if "first" not in h or "second" not in h or not h["first"]["mu"] or not h["second"]["mu"]:
             continue
-        r = runs[name]
-        c0 = cohesion_at_dry_friction(r["cells"], mu_dry)
+        a, b = h["first"]["mu"], h["second"]["mu"]
+        dmu = (a[0] - b[0], math.hypot(a[1], b[1]))
+        drc = band_difference(h["first"]["band"], h["second"]["band"], "Rc")
+        dw = band_difference(h["first"]["band"], h["second"]["band"], "W")
+        halves["mu"].append(dmu[0])
+        for key, d in (("Rc", drc), ("W", dw)):
+            if d:
+                halves[key].append(d[0])
+        print(f"| {name} | {pm(a)} | {pm(b)} | {pm(dmu)} | {pm(drc, 2)} | {pm(dw, 2)} |")
+    sd_time = {k: math.sqrt(sum(x * x for x in v) / len(v)) / 2 if v else 0.0 for k, v in halves.items()}
+    if halves["mu"]:
+        drift = {k: mean_se(v) if len(v) > 1 else None for k, v in halves.items()}
+        print(f"| **mean over {len(halves['mu'])} runs** (drift) | | | {pm(drift['mu'])} | {pm(drift['Rc'], 2)} | "
+              f"{pm(drift['W'], 2)} |")
+        print(f"\nTime scatter of one window's value (half the rms of the halves' differences, pooled): "
+              f"μ_m ± {sd_time['mu']:.3f}, mean R_c ± {sd_time['Rc']:.2f} mm, mean W ± {sd_time['W']:.2f} mm.")
+
+    def compare(a, b, key, digits):
+        """(a - b, its fit error, its error with the time scatter of both runs)."""
+        if key == "mu":
+            if not a["mu"] or not b["mu"]:
+                return None
+            d, e = a["mu"][0] - b["mu"][0], math.hypot(a["mu"][1], b["mu"][1])
+        else:
+            diff = band_difference(a["band"], b["band"], key)
+            if not diff:
+                return None
+            d, e = diff
+        return d, e, math.hypot(e, math.sqrt(2) * sd_time[key])
+
+    def compare_row(what, c, digits):
+        if not c:
+            print(f"| {what} | – | – | – | – |")
+            return
+        d, e, et = c
+        by_fit = "yes" if abs(d) <= 2 * e else "**no**"
+        by_all = "yes" if abs(d) <= 2 * et else "**no**"
+        print(f"| {what} | {d:+.{digits}f} ± {e:.{digits}f} | ± {et:.{digits}f} | {by_fit} | {by_all} |")
+
+    print("\n## Is the experiment sound? Rate, sector, packing\n")
+    print("| check | difference ± fit error | ± with the time scatter | agree (fit errors) | agree (with the time scatter) |")
+    print("|---|---|---|---|---|")
+    for name, ref, what in (("dry-0.01Hz", "dry", "dry, 0.01 Hz − 0.1 Hz"),
+                            ("wet-4.2nl-0deg-0.01Hz", "wet-4.2nl-0deg", "V_b 4.2 nl θ 0°, 0.01 Hz − 0.1 Hz"),
+                            ("dry-sector90", "dry", "dry, 90° − 30° sector"),
+                            ("dry-seed2", "dry", "dry, seed 2 − the preset's seed")):
+        if name in runs and ref in runs:
+            for key, q, digits in (("mu", "μ_m", 3), ("Rc", "R_c(z) [mm]", 2), ("W", "W(z) [mm]", 2)):
+                compare_row(f"{what}: {q}", compare(runs[name], runs[ref], key, digits), digits)
+
+    # Each material against the dry run at its own rate.
+    pairs = [(n, "dry") for n, _ in MATERIALS] + [("dry-0.01Hz", "dry-0.01Hz"), ("wet-4.2nl-0deg-0.01Hz", "dry-0.01Hz")]
+    pairs = [(n, ref) for n, ref in pairs if n in runs and ref in runs]
+    print("\n## Wet against dry: friction and cohesion (Fig. 10)\n")
+    print("| material | μ_m (origin) | affine μ_m | affine c [Pa] | c at the dry slope [Pa] | "
+          "τ − line at p < 100 Pa: affine / dry slope [Pa] | same at p ≥ 100 Pa [Pa] | "
+          "cells below the dry-slope line at p < 100 Pa |")
+    print("|---|---|---|---|---|---|---|---|")
+    for name, ref in pairs:
+        # The dry line unweighted, as c and the residuals below (wetgran-fit weights the
+        # cells by their time-series errors; cells.csv does not carry them).
+        r, cref = runs[name], runs[ref]["cells"]
+        mu_ref = through_origin([c["p"] for c in cref], [c["tau"] for c in cref])[0]
+        c0 = cohesion_at_dry_friction(r["cells"], mu_ref)
         lo = hi = None
-        frac, nlo = float("nan"), 0
-        if r["muAffine"] and r["c"]:
-            lo, hi, frac, nlo = below_line(r["cells"], r["muAffine"][0], r["c"][0])
-        ratio = viscosity_ratio(r["cells"], dry["cells"])
-        rat = f"{ratio[0]:.2f} ± {ratio[1]:.2f} ({ratio[2]} bins)" if ratio else "–"
-        dr = band_difference(r["band"], dry["band"], "Rc")
-        dw = band_difference(r["band"], dry["band"], "W")
-        print(f"| {name} | {pm(c0, 2)} | {pm(lo, 2)} | {pm(hi, 2)} | {100 * frac:.0f} % of {nlo} | {rat} | "
-              f"{pm(dr, 2)} | {pm(dw, 2)} | {pm(band_mean(r['band'], 'W'), 1)} |")
+        if r["muAffine"] and r["c"] and r["c"][0] > 0:
+            lo, hi, _, _ = below_line(r["cells"], r["muAffine"][0], r["c"][0])
+        lo0, hi0, frac0, n0 = below_line(r["cells"], mu_ref, c0[0])
+        print(f"| {name} | {pm(r['mu'])} | {pm(r['muAffine'])} | {pm(r['c'], 2)} | {pm(c0, 2)} | "
+              f"{pm(lo, 2)} / {pm(lo0, 2)} | {pm(hi, 2)} / {pm(hi0, 2)} | {100 * frac0:.0f} % of {n0} |")
+
+    print("\nμ_m and the affine fit: `wetgran-fit friction` (cells weighted by their time-series errors). "
+          "The dry slope: |τ| = μ p through the origin over the dry run's cells, unweighted; c at it: the mean "
+          "of |τ| − μ p over the material's cells; the residuals: |τ| minus either line, mean over the cells "
+          "below and above p = 100 Pa.")
+    print("\n## Wet against dry: viscosity and shear band (Figs. 11–13)\n")
+    print("| material | η/η_dry at equal I | α (low I) | α (high I) | ΔR_c(z) [mm] | ΔW(z) [mm] | W averaged over z [mm] |")
+    print("|---|---|---|---|---|---|---|")
+    for name, ref in pairs:
+        r, d = runs[name], runs[ref]
+        same = name == ref
+        ratio = None if same else viscosity_ratio(r["cells"], d["cells"])
+        rat = f"{ratio[0]:.2f} ± {ratio[1]:.2f} ({ratio[2]} bins)" if ratio else ("1" if same else "–")
+        dr = None if same else compare(r, d, "Rc", 2)
+        dw = None if same else compare(r, d, "W", 2)
+        fmt = lambda c: f"{c[0]:+.2f} ± {c[2]:.2f}" if c else "0"  # noqa: E731
+        print(f"| {name} | {rat} | {pm(r['alpha'][0], 2)} | {pm(r['alpha'][1], 2)} | {fmt(dr)} | {fmt(dw)} | "
+              f"{band_mean(r['band'], 'W')[0]:.1f} |")
+    print("\nEach material against the dry run at its own rate (the 0.01 Hz runs against dry-0.01Hz). "
+          "ΔR_c, ΔW: the mean over the heights fitted in both runs of wet − dry, ± the fit "
+          "errors and the time scatter of both runs.")
 
     simple, full = runs.get("wet-42nl-0deg"), runs.get("wet-42nl-0deg-full")
     if simple and full:
@@ -267,14 +332,17 @@ def main(keep, work):
             f.write(f"{name} {mu:.6g} {c:.6g}\n")
 
 
-def mu_from_log(path):
-    """mu_m and its error from a fit-origin.log (the muM row of its Markdown table)."""
+def from_log(path, name):
+    """A parameter and its error from a wetgran-fit log (its row of the Markdown table)."""
     if not os.path.exists(path):
         return None
     for line in open(path):
         cols = [c.strip() for c in line.split("|")]
-        if len(cols) > 3 and cols[1] == "muM":
-            return float(cols[2]), float(cols[3])
+        if len(cols) > 3 and cols[1] == name:
+            try:
+                return float(cols[2]), float(cols[3])
+            except ValueError:  # "fixed"
+                return None
     return None
 
 

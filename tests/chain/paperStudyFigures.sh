@@ -30,7 +30,7 @@ study=(-s "$src/workflow/paperStudy.smk" --directory "$work" --cores 1
 snakemake "${study[@]}" -n > "$work/dryrun.log" 2>&1 \
     || { tail -30 "$work/dryrun.log"; echo "FAILED: the study's dry run"; exit 1; }
 jobs=$(awk '$1 == "simulate" { print $2; exit }' "$work/dryrun.log")
-[ "$jobs" = 9 ] || { echo "FAILED: $jobs simulate jobs in the DAG, expected 9"; exit 1; }
+[ "$jobs" = 10 ] || { echo "FAILED: $jobs simulate jobs in the DAG, expected 10"; exit 1; }
 snakemake "${study[@]}" --until configure > "$work/configure.log" 2>&1 \
     || { tail -30 "$work/configure.log"; echo "FAILED: the study's configure rule"; exit 1; }
 for t in "$work"/runs/*.toml; do
@@ -45,4 +45,4 @@ if "$src/scripts/paperStudy/makeFigures.sh" "$work/empty" "$work/docs-empty" "$b
    || ! grep -q "$work/empty/dry" "$work/empty.log"; then
     cat "$work/empty.log"; echo "FAILED: a folder without the dry run was not refused by name"; exit 1
 fi
-echo "paper study: 9 figures (PNG, SVG) and the table rebuilt from the kept results; 9 runs in the DAG"
+echo "paper study: 9 figures (PNG, SVG) and the table rebuilt from the kept results; 10 runs in the DAG"
