@@ -311,19 +311,20 @@ def main(keep, work):
     simple, full = runs.get("wet-42nl-0deg"), runs.get("wet-42nl-0deg-full")
     if simple and full:
         print("\n## Willett's simple form (Eq. 11) against the full one, V_b 42 nl, θ 0°\n")
-        print("| quantity | simple | full | full − simple | agree |")
+        print("| quantity | full − simple ± fit error | ± with the time scatter | agree (fit errors) | "
+              "agree (with the time scatter) |")
         print("|---|---|---|---|---|")
-        for key, what, digits in (("mu", "μ_m (origin)", 3), ("muAffine", "affine μ_m", 3), ("c", "affine c [Pa]", 2)):
+        for key, q, digits in (("mu", "μ_m (origin)", 3), ("Rc", "R_c(z) [mm]", 2), ("W", "W(z) [mm]", 2)):
+            compare_row(q, compare(full, simple, key, digits), digits)
+        for key, q, digits in (("muAffine", "affine μ_m", 3), ("c", "affine c [Pa]", 2)):
             a, b = simple[key], full[key]
-            d = (b[0] - a[0], math.hypot(a[1], b[1])) if a and b else None
-            print(f"| {what} | {pm(a, digits)} | {pm(b, digits)} | {pm(d, digits)} | {agree(a, b)} |")
-        for key, what in (("Rc", "R_c(z) [mm]"), ("W", "W(z) [mm]")):
-            d = band_difference(full["band"], simple["band"], key)
-            print(f"| {what} | | | {pm(d, 2)} | {agree(d, (0.0, 0.0)) if d else '–'} |")
+            if a and b:
+                d, e = b[0] - a[0], math.hypot(a[1], b[1])
+                print(f"| {q} | {d:+.{digits}f} ± {e:.{digits}f} | – | {agree(a, b)} | – |")
         ratio = viscosity_ratio(full["cells"], simple["cells"])
         if ratio:
-            print(f"| η_full/η_simple at equal I | | | {ratio[0]:.2f} ± {ratio[1]:.2f} ({ratio[2]} bins) | "
-                  f"{agree((ratio[0], ratio[1]), (1.0, 0.0))} |")
+            print(f"| η_full/η_simple at equal I | {ratio[0]:.2f} ± {ratio[1]:.2f} ({ratio[2]} bins) | – | "
+                  f"{agree((ratio[0], ratio[1]), (1.0, 0.0))} | – |")
 
     # The lines of Figs. 8 and 10 for gnuplot: name mu c (the affine fit for the wet runs).
     with open(os.path.join(work, "lines.dat"), "w") as f:
