@@ -95,7 +95,9 @@ TEST(RunLimits, MemoryEstimateRefusesWhatDoesNotFit) {
   EXPECT_EQ(app::memoryRefusal(config, 2.0 * needed), "");
   const std::string why = app::memoryRefusal(config, 0.5 * needed);
   EXPECT_NE(why.find("needs about"), std::string::npos) << why;
-  EXPECT_NE(why.find("particles x 400 B"), std::string::npos) << why;
+  std::ostringstream perParticle;
+  perParticle << "particles x " << app::bytesPerParticle << " B";
+  EXPECT_NE(why.find(perParticle.str()), std::string::npos) << why;
   EXPECT_NE(why.find("WETGRAN_MEMORY_AVAILABLE"), std::string::npos) << why;
 }
 
