@@ -11,7 +11,7 @@
 #
 #   snakemake -s workflow/paperStudy.smk --cores 2        # the whole study (about 1.5 h on 2 cores)
 #   snakemake -s workflow/paperStudy.smk --cores 2 -n     # what would run
-#   snakemake -s workflow/paperStudy.smk --cores 2 figures  # figures + table from the kept results only
+#   scripts/paperStudy/makeFigures.sh                     # figures + table from the kept results only (seconds)
 #
 # Runs take one thread each (two side by side use 2 cores better than one on two:
 # docs/performance.md); --config threads=N changes that. Run folders: runs/paperStudy/NAME/.
@@ -124,7 +124,8 @@ rule keepHalves:
 
 
 rule figures:
-    # Figures and table from the kept results only: seconds (ctest paperStudy.figures).
+    # Figures and table from the kept results (scripts/paperStudy/makeFigures.sh alone
+    # rebuilds them without the runs; ctest paperStudy.figures).
     input:
         expand(os.path.join(KEEP, "{name}"), name=NAMES),
         expand(os.path.join(KEEP, "halves", "{name}"), name=NAMES),
