@@ -13,14 +13,13 @@ Markdown tables of docs/paper-study.md and writes the gnuplot data files into WO
 Every uncertainty is one standard error. Two numbers "agree" when they differ by less
 than two combined standard errors. Only the standard library is used.
 """
-import csv
 import json
 import math
 import os
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "validation"))
-from analyseFields import through_origin  # noqa: E402
+from analyseFields import read, through_origin  # noqa: E402
 from bandTable import band_rows, find_parameter, verdict  # noqa: E402
 
 # The runs and what they are, in the paper's words. Fig. 10 shows dry, 4.2 nl 0 deg and
@@ -37,22 +36,16 @@ CHECKS = [("dry-0.01Hz", "dry at 0.01 Hz (the paper's rate)"),
           ("wet-4.2nl-0deg-0.01Hz", "V_b 4.2 nl, θ 0° at 0.01 Hz"), ("dry-sector90", "dry, 90° sector"),
           ("dry-seed2", "dry, poured with another seed")]
 SHEARED = 0.1  # the sheared zone: gammadot >= 0.1 x its largest value (rule fit, demRuns.smk)
-DENSITY = 2000.0
 
 
 def read_cells(folder):
-    with open(os.path.join(folder, "cells.csv"), newline="") as f:
-        cells = [{k: float(v) for k, v in row.items()} for row in csv.DictReader(f)]
+    """The sheared cells (no flag, finite eta, gammadot >= SHEARED x its largest value),
+    and every cell with enough particles, off the wall layer and finite (flags & 13 == 0:
+    Fig. 9 shows the slow ones too), from one read of cells.csv."""
+    cells = read(os.path.join(folder, "cells.csv"))
     good = [c for c in cells if int(c["flags"]) == 0 and math.isfinite(c["eta"])]
     gmax = max(c["gammadot"] for c in good)
-    return [c for c in good if c["gammadot"] >= SHEARED * gmax]
-
-
-def read_all_cells(folder):
-    """Every cell with enough particles, off the wall layer, finite (flags & 13 == 0)."""
-    with open(os.path.join(folder, "cells.csv"), newline="") as f:
-        cells = [{k: float(v) for k, v in row.items()} for row in csv.DictReader(f)]
-    return [c for c in cells if int(c["flags"]) & 13 == 0]
+    return [c for c in good if c["gammadot"] >= SHEARED * gmax], [c for c in cells if int(c["flags"]) & 13 == 0]
 
 
 def parameter(path, name):
@@ -69,10 +62,15 @@ def pm(v, digits=3):
     return f"{v[0]:.{digits}f} ± {v[1]:.{digits}f}"
 
 
+def within(d, e):
+    """The agreement criterion: a difference d within two of its standard errors e."""
+    return "yes" if abs(d) <= 2 * e else "**no**"
+
+
 def agree(a, b):
     if a is None or b is None:
         return "–"
-    return "yes" if abs(a[0] - b[0]) <= 2 * math.hypot(a[1], b[1]) else "**no**"
+    return within(a[0] - b[0], math.hypot(a[1], b[1]))
 
 
 def mean_se(xs):
@@ -99,11 +97,11 @@ def band_difference(a, b, key):
 
 
 def band_mean(rows, key):
-    return mean_se([1e3 * float(r[key]) for r in rows]) if len(rows) > 1 else None
+    return sum(1e3 * float(r[key]) for r in rows) / len(rows)
 
 
 def cohesion_at_dry_friction(cells, mu):
-    """c of |tau| = mu_dry p + c: the upward shift of the dry line (paper Fig. 10)."""
+    """c of |tau| = mu p + c at the dry run's mu: the dry line moved up (paper Fig. 10)."""
     return mean_se([c["tau"] - mu * c["p"] for c in cells])
 
 
@@ -116,7 +114,7 @@ def below_line(cells, mu, c, p_split=100.0):
     return (mean_se(lo) if len(lo) > 1 else None), (mean_se(hi) if len(hi) > 1 else None), frac, len(lo)
 
 
-def log_bins(cells, lo=1e-4, hi=1.0, per_decade=4):
+def log_bins(cells, lo=1e-4, per_decade=4):
     """Median ln(eta) per logarithmic bin of I: {bin: (median ln eta, count)}."""
     bins = {}
     for c in cells:
@@ -161,7 +159,8 @@ def main(keep, work):
         folder = os.path.join(keep, name)
         if not os.path.isdir(folder):
             continue
-        r = {"label": label, "folder": folder, "cells": read_cells(folder), "band": band_rows(folder),
+        sheared, usable = read_cells(folder)
+        r = {"label": label, "folder": folder, "cells": sheared, "band": band_rows(folder),
              "verdict": verdict(folder),
              "mu": parameter(os.path.join(folder, "flowRule.json"), "muM"),
              # wetgran-fit refuses a negative cohesion and writes no rule; its log still
@@ -177,9 +176,8 @@ def main(keep, work):
         for h in ("first", "second"):
             hf = os.path.join(keep, "halves", name, h)
             if os.path.isdir(hf):
-                r["halves"][h] = {"band": band_rows(hf),
-                                  "mu": parameter(os.path.join(hf, "fit", "flowRule.json"), "muM")
-                                  or from_log(os.path.join(hf, "fit-origin.log"), "muM")}
+                # keepHalves keeps the fit's log, not its flowRule.json.
+                r["halves"][h] = {"band": band_rows(hf), "mu": from_log(os.path.join(hf, "fit-origin.log"), "muM")}
         runs[name] = r
         write_dat(os.path.join(work, name + "-cells.dat"), "p[Pa] tau[Pa] gammadot[1/s] I eta[Pa s] r[mm] z[mm]",
                   [(c["p"], c["tau"], c["gammadot"], c["I"], c["eta"], 1e3 * c["r"], 1e3 * c["z"]) for c in r["cells"]])
@@ -187,7 +185,7 @@ def main(keep, work):
         for h, half in r["halves"].items():
             write_band(os.path.join(work, f"{name}-{h}-band.dat"), half["band"])
         write_dat(os.path.join(work, name + "-field.dat"), "r[mm] z[mm] gammadot[1/s] (every cell but the wall's)",
-                  [(1e3 * c["r"], 1e3 * c["z"], c["gammadot"]) for c in read_all_cells(folder)])
+                  [(1e3 * c["r"], 1e3 * c["z"], c["gammadot"]) for c in usable])
     if "dry" not in runs:
         raise SystemExit(f"{keep}/dry: the dry run's results are missing; nothing to compare with")
     dry = runs["dry"]
@@ -233,7 +231,7 @@ def main(keep, work):
         print(f"\nTime scatter of one window's value (half the rms of the halves' differences, pooled): "
               f"μ_m ± {sd_time['mu']:.3f}, mean R_c ± {sd_time['Rc']:.2f} mm, mean W ± {sd_time['W']:.2f} mm.")
 
-    def compare(a, b, key, digits):
+    def compare(a, b, key):
         """(a - b, its fit error, its error with the time scatter of both runs)."""
         if key == "mu":
             if not a["mu"] or not b["mu"]:
@@ -251,9 +249,7 @@ def main(keep, work):
             print(f"| {what} | – | – | – | – |")
             return
         d, e, et = c
-        by_fit = "yes" if abs(d) <= 2 * e else "**no**"
-        by_all = "yes" if abs(d) <= 2 * et else "**no**"
-        print(f"| {what} | {d:+.{digits}f} ± {e:.{digits}f} | ± {et:.{digits}f} | {by_fit} | {by_all} |")
+        print(f"| {what} | {d:+.{digits}f} ± {e:.{digits}f} | ± {et:.{digits}f} | {within(d, e)} | {within(d, et)} |")
 
     print("\n## Is the experiment sound? Rate, sector, packing\n")
     print("| check | difference ± fit error | ± with the time scatter | agree (fit errors) | agree (with the time scatter) |")
@@ -264,7 +260,7 @@ def main(keep, work):
                             ("dry-seed2", "dry", "dry, seed 2 − the preset's seed")):
         if name in runs and ref in runs:
             for key, q, digits in (("mu", "μ_m", 3), ("Rc", "R_c(z) [mm]", 2), ("W", "W(z) [mm]", 2)):
-                compare_row(f"{what}: {q}", compare(runs[name], runs[ref], key, digits), digits)
+                compare_row(f"{what}: {q}", compare(runs[name], runs[ref], key), digits)
 
     # Each material against the dry run at its own rate.
     pairs = [(n, "dry") for n, _ in MATERIALS] + [("dry-0.01Hz", "dry-0.01Hz"), ("wet-4.2nl-0deg-0.01Hz", "dry-0.01Hz")]
@@ -299,11 +295,11 @@ def main(keep, work):
         same = name == ref
         ratio = None if same else viscosity_ratio(r["cells"], d["cells"])
         rat = f"{ratio[0]:.2f} ± {ratio[1]:.2f} ({ratio[2]} bins)" if ratio else ("1" if same else "–")
-        dr = None if same else compare(r, d, "Rc", 2)
-        dw = None if same else compare(r, d, "W", 2)
+        dr = None if same else compare(r, d, "Rc")
+        dw = None if same else compare(r, d, "W")
         fmt = lambda c: f"{c[0]:+.2f} ± {c[2]:.2f}" if c else "0"  # noqa: E731
         print(f"| {name} | {rat} | {pm(r['alpha'][0], 2)} | {pm(r['alpha'][1], 2)} | {fmt(dr)} | {fmt(dw)} | "
-              f"{band_mean(r['band'], 'W')[0]:.1f} |")
+              f"{band_mean(r['band'], 'W'):.1f} |")
     print("\nEach material against the dry run at its own rate (the 0.01 Hz runs against dry-0.01Hz). "
           "ΔR_c, ΔW: the mean over the heights fitted in both runs of wet − dry, ± the fit "
           "errors and the time scatter of both runs.")
@@ -315,7 +311,7 @@ def main(keep, work):
               "agree (with the time scatter) |")
         print("|---|---|---|---|---|")
         for key, q, digits in (("mu", "μ_m (origin)", 3), ("Rc", "R_c(z) [mm]", 2), ("W", "W(z) [mm]", 2)):
-            compare_row(q, compare(full, simple, key, digits), digits)
+            compare_row(q, compare(full, simple, key), digits)
         for key, q, digits in (("muAffine", "affine μ_m", 3), ("c", "affine c [Pa]", 2)):
             a, b = simple[key], full[key]
             if a and b:
