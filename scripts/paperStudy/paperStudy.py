@@ -39,13 +39,18 @@ SHEARED = 0.1  # the sheared zone: gammadot >= 0.1 x its largest value (rule fit
 
 
 def read_cells(folder):
-    """The sheared cells (no flag, finite eta, gammadot >= SHEARED x its largest value),
-    and every cell with enough particles, off the wall layer and finite (flags & 13 == 0:
-    Fig. 9 shows the slow ones too), from one read of cells.csv."""
+    """From one read of cells.csv: the cells without a flag (finite eta), and every cell
+    with enough particles, off the wall layer and finite (flags & 13 == 0: Fig. 9 shows
+    the slow ones too)."""
     cells = read(os.path.join(folder, "cells.csv"))
-    good = [c for c in cells if int(c["flags"]) == 0 and math.isfinite(c["eta"])]
-    gmax = max(c["gammadot"] for c in good)
-    return [c for c in good if c["gammadot"] >= SHEARED * gmax], [c for c in cells if int(c["flags"]) & 13 == 0]
+    return ([c for c in cells if int(c["flags"]) == 0 and math.isfinite(c["eta"])],
+            [c for c in cells if int(c["flags"]) & 13 == 0])
+
+
+def sheared(unflagged, fraction=SHEARED):
+    """The sheared zone: the cells whose gammadot is at least `fraction` of the largest."""
+    gmax = max(c["gammadot"] for c in unflagged)
+    return [c for c in unflagged if c["gammadot"] >= fraction * gmax]
 
 
 def parameter(path, name):
@@ -159,8 +164,8 @@ def main(keep, work):
         folder = os.path.join(keep, name)
         if not os.path.isdir(folder):
             continue
-        sheared, usable = read_cells(folder)
-        r = {"label": label, "folder": folder, "cells": sheared, "band": band_rows(folder),
+        unflagged, usable = read_cells(folder)
+        r = {"label": label, "unflagged": unflagged, "cells": sheared(unflagged), "band": band_rows(folder),
              "verdict": verdict(folder),
              "mu": parameter(os.path.join(folder, "flowRule.json"), "muM"),
              # wetgran-fit refuses a negative cohesion and writes no rule; its log still
@@ -303,6 +308,24 @@ def main(keep, work):
     print("\nEach material against the dry run at its own rate (the 0.01 Hz runs against dry-0.01Hz). "
           "ΔR_c, ΔW: the mean over the heights fitted in both runs of wet − dry, ± the fit "
           "errors and the time scatter of both runs.")
+
+    # Why dry mu_m differs from the paper's 0.14: the rate (the sheared cells' I) and the
+    # choice of cells the line is fitted to (docs/paper-study.md, "Where this code disagrees").
+    print("\n## Dry μ_m by the sheared zone's threshold (unweighted, through the origin)\n")
+    fractions = (0.01, 0.05, 0.1, 0.2, 0.4)
+    print("| run | I of the sheared cells: median / largest | "
+          + " | ".join(f"γ̇ ≥ {f:g} of its largest" for f in fractions) + " |")
+    print("|---|---|" + "---|" * len(fractions))
+    for name in ("dry", "dry-0.01Hz"):
+        if name not in runs:
+            continue
+        shear = sorted(c["I"] for c in runs[name]["cells"])
+        cols = []
+        for f in fractions:
+            sel = sheared(runs[name]["unflagged"], f)
+            mu, e = through_origin([c["p"] for c in sel], [c["tau"] for c in sel])
+            cols.append(f"{mu:.3f} ± {e:.3f} ({len(sel)} cells)")
+        print(f"| {name} | {shear[len(shear) // 2]:.2g} / {shear[-1]:.2g} | " + " | ".join(cols) + " |")
 
     simple, full = runs.get("wet-42nl-0deg"), runs.get("wet-42nl-0deg-full")
     if simple and full:
