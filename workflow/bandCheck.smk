@@ -15,9 +15,12 @@
 # it (wetgran-dem resume) instead of starting again. Run folders: runs/band/NAME/.
 import os
 
+include: "rules/frozenBinaries.smk"
+
 ROOT = os.path.abspath(os.path.join(workflow.basedir, ".."))
-BIN = config.get("bin", os.path.join(ROOT, "build", "bin"))
 RUNS = config.get("runs", os.path.join(ROOT, "runs", "band"))
+# The binaries, frozen in RUNS/bin at the first start (workflow/rules/frozenBinaries.smk).
+BIN = frozen_binaries(config.get("bin", os.path.join(ROOT, "build", "bin")), os.path.join(RUNS, "bin"))
 KEEP = config.get("keep", os.path.join(ROOT, "cases", "dem", "validation", "results", "band"))
 
 SEEDS = range(1, 11)

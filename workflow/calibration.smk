@@ -22,11 +22,12 @@
 import json
 import os
 import shutil
-import subprocess
 import sys
 import tomllib
 
 import yaml
+
+include: "rules/frozenBinaries.smk"
 
 ROOT = os.path.abspath(os.path.join(workflow.basedir, ".."))
 sys.path.insert(0, os.path.join(ROOT, "workflow", "calibration"))
@@ -67,18 +68,10 @@ POWERLAW_FIT = C.get("powerlaw_fit", "--gammadot-min 0.4 --gammadot-max 200")
 SCRIPTS = os.path.join(ROOT, "workflow", "calibration")
 CHAIN_SCRIPTS = os.path.join(ROOT, "workflow", "chain")
 
-# The DEM binary, frozen at the first start (see the header): BIN of demRuns.smk.
-BIN = os.path.join(OUT, "bin")
-if not os.path.exists(os.path.join(BIN, "wetgran-dem")):
-    source = os.path.join(checkout_path(C.get("dem_bin", os.path.join("build", "bin"))), "wetgran-dem")
-    if not os.path.isfile(source):
-        raise WorkflowError(f"calibration: no DEM binary {source} (build the tree, or dem_bin=DIR)")
-    os.makedirs(BIN, exist_ok=True)
-    shutil.copy2(source, os.path.join(BIN, "wetgran-dem.tmp"))
-    os.replace(os.path.join(BIN, "wetgran-dem.tmp"), os.path.join(BIN, "wetgran-dem"))
-    with open(os.path.join(BIN, "version"), "w") as f:
-        f.write(subprocess.run([os.path.join(BIN, "wetgran-dem"), "--version"],
-                               capture_output=True, text=True).stdout)
+# The DEM binary, frozen at the first start (see the header; workflow/rules/frozenBinaries.smk):
+# BIN of demRuns.smk.
+BIN = frozen_binaries(checkout_path(C.get("dem_bin", os.path.join("build", "bin"))), os.path.join(OUT, "bin"),
+                      names=("wetgran-dem",))
 RUNS = os.path.join(OUT, "dem")
 KEEP = os.path.join(OUT, "kept")
 PROPOSAL = os.path.join(OUT, "surrogate", "calibration.json")   # the surrogate's best point

@@ -13,9 +13,12 @@
 # The rules are workflow/rules/demRuns.smk's (an interrupted run resumes from its checkpoint).
 import os
 
+include: "rules/frozenBinaries.smk"
+
 ROOT = os.path.abspath(os.path.join(workflow.basedir, ".."))
-BIN = config.get("bin", os.path.join(ROOT, "build", "bin"))
 RUNS = config.get("runs", os.path.join(ROOT, "runs", "lid"))
+# The binaries, frozen in RUNS/bin at the first start (workflow/rules/frozenBinaries.smk).
+BIN = frozen_binaries(config.get("bin", os.path.join(ROOT, "build", "bin")), os.path.join(RUNS, "bin"))
 KEEP = config.get("keep", os.path.join(ROOT, "cases", "dem", "validation", "results", "lid"))
 
 QUICK = [f"quick_{w}{p}kPa" for w in ("", "wet_") for p in (1, 4, 8)] + ["quick_4kPa_fast", "quick_wet_4kPa_fast"]

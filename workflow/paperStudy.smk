@@ -17,9 +17,12 @@
 # docs/performance.md); --config threads=N changes that. Run folders: runs/paperStudy/NAME/.
 import os
 
+include: "rules/frozenBinaries.smk"
+
 ROOT = os.path.abspath(os.path.join(workflow.basedir, ".."))
-BIN = config.get("bin", os.path.join(ROOT, "build", "bin"))
 RUNS = config.get("runs", os.path.join(ROOT, "runs", "paperStudy"))
+# The binaries, frozen in RUNS/bin at the first start (workflow/rules/frozenBinaries.smk).
+BIN = frozen_binaries(config.get("bin", os.path.join(ROOT, "build", "bin")), os.path.join(RUNS, "bin"))
 STUDY = os.path.join(ROOT, "cases", "paperStudy")
 KEEP = config.get("keep", os.path.join(STUDY, "results"))
 DOCS = config.get("docs", os.path.join(ROOT, "docs", "paper-study"))

@@ -14,9 +14,12 @@
 # runs/sweep/NAME/, kept results in runs/sweep/kept/NAME/ and runs/sweep/kept/table.md.
 import os
 
+include: "rules/frozenBinaries.smk"
+
 ROOT = os.path.abspath(os.path.join(workflow.basedir, ".."))
-BIN = config.get("bin", os.path.join(ROOT, "build", "bin"))
 RUNS = config.get("runs", os.path.join(ROOT, "runs", "sweep"))
+# The binaries, frozen in RUNS/bin at the first start (workflow/rules/frozenBinaries.smk).
+BIN = frozen_binaries(config.get("bin", os.path.join(ROOT, "build", "bin")), os.path.join(RUNS, "bin"))
 KEEP = config.get("keep", os.path.join(RUNS, "kept"))
 BASE = os.path.abspath(os.path.join(ROOT, config.get("preset", "cases/dem/quick.toml")))
 THREADS = int(config.get("threads", 1))

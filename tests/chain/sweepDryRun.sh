@@ -28,4 +28,20 @@ if ! { grep -q 'friction_coefficient = 0.3' "$work/runs/muc0.3-vb42nl-theta20deg
        grep -q 'law = "none"' "$work/runs/muc0.01-dry.toml"; }; then
     echo "FAILED: the sweep's parameters are not in its configurations"; exit 1
 fi
-echo "sweep: 6 runs in the DAG; the configurations of 4 checked by wetgran-dem"
+# The binaries are frozen in the run folder at the first start (workflow/rules/frozenBinaries.smk):
+# a later build (a newer build/bin) must not replace them, or every finished run would rerun.
+for b in wetgran-dem wetgran-fit; do
+    [ -x "$work/runs/bin/$b" ] || { echo "FAILED: no frozen $work/runs/bin/$b"; exit 1; }
+done
+snakemake "${sweep[@]}" -n -p --config "${values[@]}" > "$work/commands.log" 2>&1
+grep -q "$work/runs/bin/wetgran-dem run" "$work/commands.log" \
+    || { echo "FAILED: the simulate jobs do not run the frozen binary"; exit 1; }
+mkdir -p "$work/newbuild" && cp -p "$bin/wetgran-dem" "$bin/wetgran-fit" "$work/newbuild/"
+frozen=$(stat -c %Y "$work/runs/bin/wetgran-dem")
+touch -d '+1 minute' "$work/newbuild/wetgran-dem"
+snakemake "${sweep[@]}" -n --config "${values[@]/#bin=*/bin=$work/newbuild}" > "$work/rebuilt.log" 2>&1 \
+    || { tail -30 "$work/rebuilt.log"; echo "FAILED: the sweep's dry run after a rebuild"; exit 1; }
+[ "$(stat -c %Y "$work/runs/bin/wetgran-dem")" = "$frozen" ] \
+    || { echo "FAILED: a newer build replaced the campaign's frozen binary"; exit 1; }
+[ -s "$work/runs/bin/version" ] || { echo "FAILED: no $work/runs/bin/version"; exit 1; }
+echo "sweep: 6 runs in the DAG; the configurations of 4 checked by wetgran-dem; its binaries frozen in runs/bin"
