@@ -187,9 +187,9 @@ for key in FIXED:
 # A preset with `truth` (the test's, cases/calibration/tiny.yaml) measures its own
 # "rheometer": the chain run at those parameters (runs truth-pe..., their viscometer curves).
 if str(C["rheometer"]) == "truth":
-    if sorted(TRUTH) != sorted(n for n, _, _ in BOX):
+    if sorted(TRUTH) != sorted(n for n, *_ in BOX):
         raise WorkflowError(f"calibration: {PRESET_FILE}: rheometer: truth needs 'truth' with a value "
-                            f"of every factor ({', '.join(n for n, _, _ in BOX)})")
+                            f"of every factor ({', '.join(n for n, *_ in BOX)})")
     RHEOMETER = os.path.join(OUT, "truth", "rheometer.csv")
 
 
@@ -343,7 +343,7 @@ rule viscometer:
 
 def table_manifest(points, coded):
     return json.dumps({
-        "factors": [[n, lo, hi] for n, lo, hi in BOX],
+        "factors": [[n, lo, hi, sc] for n, lo, hi, sc in BOX],
         "points": [{"name": p, "x": list(coded(p)),
                     "fits": {str(pe): os.path.join(OUT, "viscometer", p, f"pe{pe}", "fit", "flowRule.json")
                              for pe in PE}} for p in points]})
@@ -385,7 +385,7 @@ rule surrogate:
 def proposal_coded(_):
     with open(PROPOSAL) as f:
         coded = json.load(f)["best"]["coded"]
-    return [coded[n] for n, _, _ in BOX]
+    return [coded[n] for n, *_ in BOX]
 
 
 rule confirmTable:
@@ -439,7 +439,7 @@ rule calibrated:
 def report_manifest(page):
     return json.dumps({
         "page": page, "preset": PRESET_FILE, "name": NAME, "out": OUT, "root": ROOT, "rheometer": RHEOMETER,
-        "target": TARGET, "pe": PE, "points": NAMES, "factors": [[n, lo, hi] for n, lo, hi in BOX],
+        "target": TARGET, "pe": PE, "points": NAMES, "factors": [[n, lo, hi, sc] for n, lo, hi, sc in BOX],
         "powerlawFit": POWERLAW_FIT, "demPreset": DEM_PRESET,
         "surfaceTension": C["dem"].get("surface_tension", "match")})
 

@@ -293,9 +293,12 @@ CalibrationResult calibrate(const DesignTable& design, const RheometerData& meas
   Eigen::MatrixXd localData, localSurrogate;
   deltaCovariance(all, localData, localSurrogate);
   c.covarianceLocal = localData + localSurrogate;
-  Eigen::VectorXd half(static_cast<Eigen::Index>(k));
-  for (std::size_t j = 0; j < k; ++j) half(static_cast<Eigen::Index>(j)) = design.factors[j].halfWidth();
-  c.covariancePhysical = half.asDiagonal() * c.covarianceCoded * half.asDiagonal();
+  // physical = D coded about x* (D the factors' slopes there: the half-width, or value x
+  // half the log width on a log scale): the delta method once more
+  Eigen::VectorXd slope(static_cast<Eigen::Index>(k));
+  for (std::size_t j = 0; j < k; ++j)
+    slope(static_cast<Eigen::Index>(j)) = design.factors[j].slope(xStar(static_cast<Eigen::Index>(j)));
+  c.covariancePhysical = slope.asDiagonal() * c.covarianceCoded * slope.asDiagonal();
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> directions(c.covarianceLocal);
   for (Eigen::Index j = static_cast<Eigen::Index>(k) - 1; j >= 0; --j) {
     UncertainDirection d;

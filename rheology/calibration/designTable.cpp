@@ -29,7 +29,21 @@ DesignFactor parseFactor(const std::filesystem::path& file, const std::string& n
   char comma = 0;
   if (!(in >> f.low >> comma >> f.high) || comma != ',' || !std::isfinite(f.low) || !std::isfinite(f.high) ||
       !(f.low < f.high)) {
-    throw error(file, 0, "'# factor." + name + " = " + value + "': need 'LOW, HIGH' with LOW < HIGH");
+    throw error(file, 0, "'# factor." + name + " = " + value + "': need 'LOW, HIGH' or 'LOW, HIGH, log' with LOW < HIGH");
+  }
+  // an optional third field: the scale the factor is coded on
+  std::string scale;
+  if (in >> comma) {
+    std::getline(in, scale);
+    scale.erase(0, scale.find_first_not_of(" \t"));
+    scale.erase(scale.find_last_not_of(" \t\r") + 1);
+    if (comma != ',' || (scale != "log" && scale != "linear")) {
+      throw error(file, 0, "'# factor." + name + " = " + value + "': the third field is the scale, 'linear' or 'log'");
+    }
+  }
+  f.logScale = scale == "log";
+  if (f.logScale && !(f.low > 0.0)) {
+    throw error(file, 0, "'# factor." + name + " = " + value + "': a log scale needs LOW > 0");
   }
   return f;
 }

@@ -66,7 +66,7 @@ nlohmann::json calibrationJson(const CalibrationResult& c, const std::optional<D
   nlohmann::json factors = nlohmann::json::array();
   for (std::size_t q = 0; q < c.factors.size(); ++q) {
     factors.push_back({{"name", c.factors[q].name}, {"low", c.factors[q].low}, {"high", c.factors[q].high},
-                       {"atEdge", static_cast<bool>(c.atEdge[q])}});
+                       {"scale", c.factors[q].logScale ? "log" : "linear"}, {"atEdge", static_cast<bool>(c.atEdge[q])}});
   }
   j["factors"] = factors;
   nlohmann::json levels = nlohmann::json::array();

@@ -36,17 +36,10 @@ set_tests_properties(workflow.sweepDryRun PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT
 add_test(NAME calibration.recoversKnownParameters
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/calibrationTiny.sh ${CMAKE_SOURCE_DIR}
                  $<TARGET_FILE_DIR:wetgran-dem> ${_chain_lib} ${CMAKE_CURRENT_BINARY_DIR}/calibrationTiny)
-# DISABLED (listed as "Not Run (Disabled)" in every ctest run) since the engine's
-# trajectories changed (issue 12, the list's moving frame, docs/dem-engine.md): with the
-# same tiny campaign the truth still lies within the reported uncertainty (0.51 and 0.07
-# standard deviations), but no direction is determined any more (the best one's standard
-# deviation is 0.87 of the half-box; it must be below 0.5). Before, it passed at 2.96 of 3
-# standard deviations. The tiny design is too noisy for the criterion to hold whatever the
-# trajectory's bits; docs/calibration.md, "The recovery test". Run it by hand with
-# `ctest -R calibration.recoversKnownParameters -C Debug --output-on-failure` after
-# removing DISABLED.
+# About 4 min on 2 free cores (14 DEM runs of ~30 s, 14 viscometer sweeps); its numbers
+# and why the ring is this size: docs/calibration.md, "The test".
 set_tests_properties(calibration.recoversKnownParameters PROPERTIES
-    SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS "chain;foam;calibration" RUN_SERIAL TRUE DISABLED TRUE)
+    SKIP_RETURN_CODE 77 TIMEOUT 1200 LABELS "chain;foam;calibration" RUN_SERIAL TRUE)
 # Its F35 + sodium silicate preset: the DAG (18 DEM runs and what follows) and the
 # configurations it writes; no DEM run.
 add_test(NAME calibration.dryRun

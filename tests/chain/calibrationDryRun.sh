@@ -35,4 +35,19 @@ if ! { grep -q '^friction_coefficient = 0.1$' "$t" && grep -q 'rolling_friction_
        grep -q 'pressure_kpa = 8.0' "$t" && grep -q 'surface_tension = 0.909' "$t"; }; then
     cat "$t"; echo "FAILED: the design's parameters are not in the configuration"; exit 1
 fi
-echo "calibration: 14 DEM runs in the DAG; 2 configurations checked by wetgran-dem"
+# The design on a log scale (cases/calibration/tiny.yaml: mu_C 0.01-0.16, log): its centre the
+# geometric mean 0.04, the corners the box's ends; a bad scale is refused naming the key.
+design=$(python3 "$src/workflow/calibration/design.py" "$src/cases/calibration/tiny.yaml") \
+    || { echo "FAILED: design.py on tiny.yaml"; exit 1; }
+echo "$design" | grep -q '^muc0.04-vb50,0,0,0.04,50$' && echo "$design" | grep -q '^muc0.16-vb80,1,1,0.16,80$' \
+    || { echo "$design"; echo "FAILED: the log-scale design's points"; exit 1; }
+sed 's/scale: log/scale: cubic/' "$src/cases/calibration/tiny.yaml" > "$work/badscale.yaml"
+sed 's/low: 0.01, high: 0.16, scale: log/low: 0, high: 0.16, scale: log/' "$src/cases/calibration/tiny.yaml" > "$work/zerolow.yaml"
+python3 "$src/workflow/calibration/design.py" "$work/badscale.yaml" > "$work/badscale.log" 2>&1
+grep -q "factors.mu_c.scale = 'cubic'; allowed: linear, log" "$work/badscale.log" \
+    || { cat "$work/badscale.log"; echo "FAILED: a bad scale was not refused by name"; exit 1; }
+python3 "$src/workflow/calibration/design.py" "$work/zerolow.yaml" > "$work/zerolow.log" 2>&1
+grep -q "factors.mu_c: scale log needs low > 0" "$work/zerolow.log" \
+    || { cat "$work/zerolow.log"; echo "FAILED: a log scale with low = 0 was not refused"; exit 1; }
+echo "calibration: 14 DEM runs in the DAG; 2 configurations checked by wetgran-dem; the log-scale design and its refusals"
+

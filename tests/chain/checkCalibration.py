@@ -12,10 +12,20 @@ beside the truth. The report must show the flow curves of every level.
     checkCalibration.py PRESET.yaml OUT
 """
 import json
+import math
 import os
 import sys
 
 import yaml
+
+
+def coded(factor, value):
+    """A physical value in the coded units of a factor of calibration.json (its box and
+    scale; workflow/calibration/design.py)."""
+    low, high = factor["low"], factor["high"]
+    if factor.get("scale", "linear") == "log":
+        return (2.0 * math.log(value) - math.log(low) - math.log(high)) / (math.log(high) - math.log(low))
+    return (2.0 * value - low - high) / (high - low)
 
 
 def main():
@@ -29,11 +39,12 @@ def main():
     names = [f["name"] for f in cal["factors"]]
     offset = {}
     for factor in cal["factors"]:
-        name, half = factor["name"], 0.5 * (factor["high"] - factor["low"])
+        name = factor["name"]
         value, se = cal["best"]["parameters"][name], cal["best"]["standardErrors"][name]
-        offset[name] = (value - truth[name]) / half
+        # calibrated - truth in coded units (half the box = 1), on the factor's scale
+        offset[name] = cal["best"]["coded"][name] - coded(factor, truth[name])
         print(f"{name}: calibrated {value:.4g}" + (f" +- {se:.3g}" if se is not None else " (on the box's edge)")
-              + f", truth {truth[name]:.4g} (box {factor['low']:g}-{factor['high']:g})")
+              + f", truth {truth[name]:.4g} (box {factor['low']:g}-{factor['high']:g}, {factor.get('scale', 'linear')})")
     determined = 0
     for d in cal["directions"]:
         along = sum(d["coded"][n] * offset[n] for n in names)

@@ -212,5 +212,33 @@ TEST(DesignTable, ReadsFactorsAndRowsAndNamesWhatIsWrong) {
   EXPECT_NE(fixtures::errorOf([&] { readDesignTable(badK); }).find("K must be"), std::string::npos);
 }
 
+// A factor on a log scale (design.py, scale: log): coded 0 is the geometric mean, the
+// slope that carries a coded standard error into physical units is value x ln(high/low)/2
+// (the derivative of the map, checked by a central difference); a bad scale is named.
+TEST(DesignTable, ReadsALogScaleFactorAndItsSlope) {
+  TempFolder tmp;
+  const auto good = tmp.write("log.csv",
+                              "# factor.mu_c = 0.01, 0.16, log\n# factor.vb_nl = 20, 80, linear\n"
+                              "name,p_e[Pa],x_mu_c,x_vb_nl,K[Pa s],K_se[Pa s],alpha,alpha_se\n"
+                              "a,4000,-1,1,250.5,3,0.9,0.01\n");
+  const DesignTable t = readDesignTable(good);
+  ASSERT_EQ(t.factors.size(), 2u);
+  const DesignFactor& mu = t.factors[0];
+  EXPECT_TRUE(mu.logScale);
+  EXPECT_FALSE(t.factors[1].logScale);
+  EXPECT_NEAR(mu.physical(-1.0), 0.01, 1e-15);
+  EXPECT_NEAR(mu.physical(1.0), 0.16, 1e-15);
+  EXPECT_NEAR(mu.physical(0.0), 0.04, 1e-15);   // sqrt(0.01 x 0.16)
+  EXPECT_NEAR(mu.physical(0.5), 0.08, 1e-15);   // a quarter of the way in ln: 0.01 x 16^0.75
+  const double h = 1e-6;
+  EXPECT_NEAR(mu.slope(0.3), (mu.physical(0.3 + h) - mu.physical(0.3 - h)) / (2 * h), 1e-8);
+  EXPECT_DOUBLE_EQ(t.factors[1].slope(0.3), 30.0);
+  const std::string tail = "name,p_e[Pa],x_mu_c,K[Pa s],K_se[Pa s],alpha,alpha_se\na,4000,0,1,0,1,0\n";
+  const auto badScale = tmp.write("badscale.csv", "# factor.mu_c = 0.01, 0.16, cubic\n" + tail);
+  EXPECT_NE(fixtures::errorOf([&] { readDesignTable(badScale); }).find("'linear' or 'log'"), std::string::npos);
+  const auto zeroLow = tmp.write("zerolow.csv", "# factor.mu_c = 0, 0.16, log\n" + tail);
+  EXPECT_NE(fixtures::errorOf([&] { readDesignTable(zeroLow); }).find("LOW > 0"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace wetgran::rheology

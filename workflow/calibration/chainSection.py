@@ -22,7 +22,8 @@ def add_calibration_section(doc, campaign, rep, load, g, pm):
     doc.table(["parameter", "calibrated ± standard error", "design's box"],
               [[f"`{f['name']}`", pm(best["parameters"][f["name"]], best["standardErrors"][f["name"]], 3)
                 if best["standardErrors"][f["name"]] is not None else g(best["parameters"][f["name"]], 3),
-                f"{g(f['low'])} – {g(f['high'])}" + (" (at the edge)" if f["atEdge"] else "")]
+                f"{g(f['low'])} – {g(f['high'])}" + (" (log scale)" if f.get("scale") == "log" else "")
+                + (" (at the edge)" if f["atEdge"] else "")]
                for f in cal["factors"]])
     rows = []
     for k, level in enumerate(cal["levels"]):

@@ -19,6 +19,14 @@ Experiments", chapters 8 and 11):
 - central_composite: the full 2^k corners, 2k axial points at +-`axial` (1 = face-centred,
   the box is not left) and `centre_points` centres: a full quadratic is estimable.
 
+Each factor is coded on a linear scale (x = -1 at `low`, +1 at `high`, the centre their
+mean) or, with `scale: log`, on a logarithmic one (the centre the geometric mean, x
+linear in ln value): the choice for a parameter whose effect saturates or spans decades,
+as the macroscopic friction does over the sliding friction mu_C (it rises steeply from
+0.01 and hardly moves above ~0.2; docs/calibration.md), so that a low-order response
+surface fits it (Box & Draper, "Response Surfaces, Mixtures, and Ridge Analyses", 2nd
+ed., section 8.4: transformations of the predictors).
+
 The file is imported by the Snakefile at parse time (the runs must be known to the DAG)
 and run as a script by the ctest of the design (`design.py PRESET` prints the table).
 """
@@ -37,6 +45,9 @@ FACTOR_RANGES = {
 }
 
 
+SCALES = ("linear", "log")
+
+
 class DesignError(ValueError):
     pass
 
@@ -52,12 +63,21 @@ def _factor_box(preset_file, factors):
                               f"{', '.join(FACTOR_KEYS)}")
         if not isinstance(spec, dict) or "low" not in spec or "high" not in spec:
             raise DesignError(f"{preset_file}: factors.{name}: needs 'low' and 'high'")
+        unknown = sorted(set(spec) - {"low", "high", "scale"})
+        if unknown:
+            raise DesignError(f"{preset_file}: factors.{name}: unknown key(s) {', '.join(unknown)}; "
+                              f"allowed: low, high, scale")
         low, high = float(spec["low"]), float(spec["high"])
         lo, hi, key = FACTOR_RANGES[name]
         if not (lo <= low < high <= hi):
             raise DesignError(f"{preset_file}: factors.{name}: low = {low:g}, high = {high:g}; "
                               f"need {lo:g} <= low < high <= {hi:g} (the DEM key {key})")
-        box.append((name, low, high))
+        scale = str(spec.get("scale", "linear"))
+        if scale not in SCALES:
+            raise DesignError(f"{preset_file}: factors.{name}.scale = '{scale}'; allowed: {', '.join(SCALES)}")
+        if scale == "log" and not low > 0.0:
+            raise DesignError(f"{preset_file}: factors.{name}: scale log needs low > 0 (low = {low:g})")
+        box.append((name, low, high, scale))
     return box
 
 
@@ -97,12 +117,27 @@ def coded_points(kind, k, centre_points, axial=1.0, preset_file="preset", listed
     return points
 
 
+def physical_value(low, high, scale, x):
+    """Coded -> physical for one factor: the centre of the box plus x times its
+    half-width, in the value (linear) or in its logarithm (log)."""
+    if scale == "log":
+        return math.exp(0.5 * (math.log(low) + math.log(high)) + 0.5 * x * (math.log(high) - math.log(low)))
+    return 0.5 * (low + high) + 0.5 * x * (high - low)
+
+
+def coded_value(low, high, scale, value):
+    """Physical -> coded for one factor (the inverse of physical_value)."""
+    if scale == "log":
+        return (2.0 * math.log(value) - math.log(low) - math.log(high)) / (math.log(high) - math.log(low))
+    return (2.0 * value - low - high) / (high - low)
+
+
 def physical(box, x):
-    """Coded -> physical: the centre of the box plus x times its half-width."""
-    # rounded to 12 digits: 0.3 - 0.2 is 0.09999999999999998 in binary, and the value
-    # is written into the DEM configuration as text
-    return {name: round(0.5 * (low + high) + 0.5 * xi * (high - low), 12)
-            for (name, low, high), xi in zip(box, x)}
+    """Coded -> physical for a design point: {name: value}."""
+    # rounded to 12 significant digits: 0.3 - 0.2 is 0.09999999999999998 in binary, and
+    # the value is written into the DEM configuration as text
+    return {name: float(f"{physical_value(low, high, scale, xi):.12g}")
+            for (name, low, high, scale), xi in zip(box, x)}
 
 
 def point_name(values):
@@ -130,6 +165,6 @@ if __name__ == "__main__":
     with open(sys.argv[1]) as f:
         preset = yaml.safe_load(f)
     box, points = design(sys.argv[1], preset)
-    print("name," + ",".join(f"x_{n}" for n, _, _ in box) + "," + ",".join(n for n, _, _ in box))
+    print("name," + ",".join(f"x_{n}" for n, *_ in box) + "," + ",".join(n for n, *_ in box))
     for name, x, values in points:
-        print(name + "," + ",".join(f"{v:g}" for v in x) + "," + ",".join(f"{values[n]:g}" for n, _, _ in box))
+        print(name + "," + ",".join(f"{v:g}" for v in x) + "," + ",".join(f"{values[n]:g}" for n, *_ in box))

@@ -7,7 +7,7 @@ fit/flowRule.json, law powerLaw).
 
     designTable.py MANIFEST.json OUT.csv
 
-MANIFEST: {"factors": [[name, low, high], ...],
+MANIFEST: {"factors": [[name, low, high, scale], ...],   (scale: linear or log; design.py)
            "points": [{"name": ..., "x": [...], "fits": {"4000": "path/flowRule.json", ...}}]}
 The table is written atomically (a temporary file renamed over OUT.csv).
 """
@@ -31,9 +31,11 @@ def main():
     manifest_file, out = sys.argv[1], sys.argv[2]
     with open(manifest_file) as f:
         manifest = json.load(f)
-    names = [name for name, _, _ in manifest["factors"]]
+    names = [name for name, *_ in manifest["factors"]]
     lines = ["# calibration design table (workflow/calibration.smk; docs/file-formats.md)"]
-    lines += [f"# factor.{name} = {low!r}, {high!r}" for name, low, high in manifest["factors"]]
+    # a linear factor's box as LOW, HIGH (the format's first form), a log factor's with ", log"
+    lines += [f"# factor.{name} = {low!r}, {high!r}" + (", log" if scale == "log" else "")
+              for name, low, high, scale in manifest["factors"]]
     lines.append("name,p_e[Pa]," + ",".join(f"x_{n}" for n in names) + ",K[Pa s],K_se[Pa s],alpha,alpha_se")
     for point in manifest["points"]:
         for pe, path in point["fits"].items():

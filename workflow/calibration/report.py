@@ -127,11 +127,11 @@ plot [0.3:300] {', '.join(design_plots)}{', ' if design_plots else ''}\
     best = cal["best"]
     edge = {f["name"]: f["atEdge"] for f in cal["factors"]}
     rows = []
-    for name, low, high in m["factors"]:
+    for name, low, high, scale in m["factors"]:
         se = best["standardErrors"][name]
         value = (pm(best["parameters"][name], se, 3) if se is not None else g(best["parameters"][name], 3)) \
             + (f" {units[name]}" if units.get(name) else "") + ("" if se is not None else " (bounded by the edge: no standard error)")
-        rows.append([f"{meaning.get(name, name)} (`{name}`)", value, f"{g(low)} – {g(high)}",
+        rows.append([f"{meaning.get(name, name)} (`{name}`)", value, f"{g(low)} – {g(high)}" + (" (log scale)" if scale == "log" else ""),
                      "**at the edge**" if edge[name] else "inside"])
     doc.table(["parameter", "calibrated ± standard error", "design's box", "where"], rows)
     doc.p("The standard errors are the delta method's about the minimum (Gauss–Newton): the measurement's scatter "
