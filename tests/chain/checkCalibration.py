@@ -12,20 +12,13 @@ beside the truth. The report must show the flow curves of every level.
     checkCalibration.py PRESET.yaml OUT
 """
 import json
-import math
 import os
 import sys
 
 import yaml
 
-
-def coded(factor, value):
-    """A physical value in the coded units of a factor of calibration.json (its box and
-    scale; workflow/calibration/design.py)."""
-    low, high = factor["low"], factor["high"]
-    if factor.get("scale", "linear") == "log":
-        return (2.0 * math.log(value) - math.log(low) - math.log(high)) / (math.log(high) - math.log(low))
-    return (2.0 * value - low - high) / (high - low)
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "workflow", "calibration"))
+from design import coded_value  # noqa: E402  the campaign's own map (scale linear or log)
 
 
 def main():
@@ -42,7 +35,8 @@ def main():
         name = factor["name"]
         value, se = cal["best"]["parameters"][name], cal["best"]["standardErrors"][name]
         # calibrated - truth in coded units (half the box = 1), on the factor's scale
-        offset[name] = cal["best"]["coded"][name] - coded(factor, truth[name])
+        offset[name] = cal["best"]["coded"][name] - coded_value(factor["low"], factor["high"],
+                                                                factor.get("scale", "linear"), truth[name])
         print(f"{name}: calibrated {value:.4g}" + (f" +- {se:.3g}" if se is not None else " (on the box's edge)")
               + f", truth {truth[name]:.4g} (box {factor['low']:g}-{factor['high']:g}, {factor.get('scale', 'linear')})")
     determined = 0
