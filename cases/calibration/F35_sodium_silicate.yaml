@@ -26,9 +26,13 @@ dem:
 # mu_r: rolling friction coefficient (angular grains; its spring k_r = k_t);
 # vb_nl: bridge volume (V_b/R^3 = vb_nl/1000 for the 2 mm grains; the target's
 # m_SS/m_F = 0.02 over 6 bridges gives V_b/R^3 = 0.049); theta_deg: contact angle.
+# mu_c on a log scale: the DEM material's friction rises steeply from mu_C = 0.01 and
+# hardly moves above ~0.15 (docs/calibration.md, "Why a log scale for mu_C"); its centre
+# is 0.2. mu_r up to 0.4: the level of the measured curves lies beyond mu_r = 0.2 (the
+# first campaign, with mu_c 0.1-0.5 linear and mu_r 0-0.2, ended on that edge).
 factors:
-  mu_c: {low: 0.1, high: 0.5}
-  mu_r: {low: 0.0, high: 0.2}
+  mu_c: {low: 0.05, high: 0.8, scale: log}
+  mu_r: {low: 0.0, high: 0.4}
   vb_nl: {low: 20, high: 80}
   theta_deg: {low: 0, high: 30}
 
