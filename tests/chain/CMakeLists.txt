@@ -40,7 +40,7 @@ add_test(NAME calibration.recoversKnownParameters
 # and why the ring is this size: docs/calibration.md, "The test".
 set_tests_properties(calibration.recoversKnownParameters PROPERTIES
     SKIP_RETURN_CODE 77 TIMEOUT 1200 LABELS "chain;foam;calibration" RUN_SERIAL TRUE)
-# Its F35 + sodium silicate preset: the DAG (18 DEM runs and what follows) and the
+# Its F35 + sodium silicate preset: the DAG (14 DEM runs and what follows) and the
 # configurations it writes; no DEM run.
 add_test(NAME calibration.dryRun
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/calibrationDryRun.sh ${CMAKE_SOURCE_DIR}

@@ -20,8 +20,8 @@ count() { awk -v r="$1" '$1 == r { print $2; exit }' "$work/dryrun.log"; }
 # 12 design runs + 2 to confirm; 6 + 1 viscometer pairs
 [ "$(count simulate)" = 14 ] || { echo "FAILED: $(count simulate) simulate jobs, expected 14"; exit 1; }
 [ "$(count viscometer)" = 14 ] || { echo "FAILED: $(count viscometer) viscometer jobs, expected 14"; exit 1; }
-corner=muc0.1-mur0.2-vb20-th30
-targets=("$work/out/dem/$corner-pe8000.toml" "$work/out/dem/muc0.3-mur0.1-vb50-th15-pe4000.toml")
+corner=muc0.05-mur0.4-vb20-th30
+targets=("$work/out/dem/$corner-pe8000.toml" "$work/out/dem/muc0.2-mur0.2-vb50-th15-pe4000.toml")
 snakemake "${flow[@]}" "${targets[@]}" --config "${values[@]}" > "$work/configure.log" 2>&1 \
     || { tail -30 "$work/configure.log"; echo "FAILED: the campaign's configure rule"; exit 1; }
 for t in "${targets[@]}"; do
@@ -30,11 +30,14 @@ done
 t=${targets[0]}
 # gamma = F_c,target d_DEM / (pi d_target^2 cos theta) = pi 0.18e-3 0.072 cos 10 deg x 2e-3 /
 # (pi (0.18e-3)^2 cos 30 deg) = 0.9098 N/m
-if ! { grep -q '^friction_coefficient = 0.1$' "$t" && grep -q 'rolling_friction_coefficient = 0.2' "$t" &&
+if ! { grep -q '^friction_coefficient = 0.05$' "$t" && grep -q 'rolling_friction_coefficient = 0.4' "$t" &&
        grep -q 'bridge_volume_nl = 20' "$t" && grep -q 'contact_angle_deg = 30' "$t" &&
        grep -q 'pressure_kpa = 8.0' "$t" && grep -q 'surface_tension = 0.909' "$t"; }; then
     cat "$t"; echo "FAILED: the design's parameters are not in the configuration"; exit 1
 fi
+# the centre of mu_C's log-scale box 0.05-0.8 is the geometric mean 0.2, not the mean 0.425
+grep -q '^friction_coefficient = 0.2$' "${targets[1]}" \
+    || { cat "${targets[1]}"; echo "FAILED: the centre of the log-scale mu_C box is not 0.2"; exit 1; }
 # The design on a log scale (cases/calibration/tiny.yaml: mu_C 0.01-0.16, log): its centre the
 # geometric mean 0.04, the corners the box's ends; a bad scale is refused naming the key.
 design=$(python3 "$src/workflow/calibration/design.py" "$src/cases/calibration/tiny.yaml") \
