@@ -4,7 +4,7 @@
 # afresh, over the finished ones, after any rebuild of the tree: hours of DEM lost to a
 # changed timestamp. A campaign therefore copies its binaries once into its own folder
 # and uses those copies from then on; their version is written beside them. Delete that
-# folder to take a new build (docs/chain.md, "Campaigns").
+# folder to take a new build (docs/chain.md, "Campaigns beside the chain").
 import os
 import shutil
 import subprocess
