@@ -47,19 +47,20 @@ void depositHalf(const Vec3& x, const Vec3& f, const Vec3& fc, const Vec3& l, do
                  bool intoGrid, const CylindricalGrid& grid, const Kernel& kernel, CellSums& sums,
                  std::vector<CellWeight>& w) {
   const Mat3 q = cylindricalBasis(x);
-  const Vec3 fl = q * f, fcl = q * fc, ll = q * l;
+  const Vec3 fl = q * f, ll = q * l;
   const Mat3 moment = -(fl * ll.transpose());
-  const Mat3 capMoment = -(fcl * ll.transpose());
   double r = radialCoordinate(x), z = x.z();
   if (intoGrid) {
     r = std::clamp(r, grid.rMin(), std::nextafter(grid.rMax(), grid.rMin()));
     z = std::clamp(z, grid.zMin(), std::nextafter(grid.zMax(), grid.zMin()));
   }
   kernel.weights(grid, r, z, w);
-  for (const CellWeight& cw : w) {
-    sums.contactMoment[cw.cell] += pointWeight * cw.weight * moment;
-    sums.capillaryMoment[cw.cell] += pointWeight * cw.weight * capMoment;
-  }
+  for (const CellWeight& cw : w) sums.contactMoment[cw.cell] += pointWeight * cw.weight * moment;
+  // A contact without a bridge (every contact of a dry run) adds only zeros to the
+  // capillary sums, which start at +0 and so stay as they are: left out, same bits.
+  if (fc.x() == 0.0 && fc.y() == 0.0 && fc.z() == 0.0) return;
+  const Mat3 capMoment = -((q * fc) * ll.transpose());
+  for (const CellWeight& cw : w) sums.capillaryMoment[cw.cell] += pointWeight * cw.weight * capMoment;
 }
 
 // The rotation about z that carries vectors of i's frame into j's own (home) frame: the

@@ -92,14 +92,21 @@ void Kernel::weights(const CylindricalGrid& grid, double r, double z, std::vecto
   std::size_t firstR = 0, firstZ = 0;
   axisWeights(r, grid.rMin(), grid.radialSize(), grid.radialCount(), firstR, wr_);
   axisWeights(z, grid.zMin(), grid.verticalSize(), grid.verticalCount(), firstZ, wz_);
+  // Written in place (no push_back per cell): the points of a snapshot's contacts call
+  // this tens of thousands of times per sample.
+  out.resize(wr_.size() * wz_.size());
+  std::size_t m = 0;
   double total = 0.0;
-  for (std::size_t b = 0; b < wz_.size(); ++b)
+  for (std::size_t b = 0; b < wz_.size(); ++b) {
+    const std::size_t rowStart = grid.index(firstR, firstZ + b);
     for (std::size_t a = 0; a < wr_.size(); ++a) {
       const double w = wr_[a] * wz_[b];
       if (w <= 0.0) continue;
-      out.push_back({grid.index(firstR + a, firstZ + b), w});
+      out[m++] = {rowStart + a, w};
       total += w;
     }
+  }
+  out.resize(m);
   if (grid.contains(r, z) && total > 0.0)
     for (CellWeight& cw : out) cw.weight /= total;
 }

@@ -44,6 +44,7 @@ void ForceSums::sumRange(Particles& p, const ForceSumsInput& in, int t) {
   spill.clear();
   PairBlockResult& out = *blocks_[t];
   const std::size_t kEnd = list.rowStart[hi];
+  RowSums row;
   for (std::size_t k0 = list.rowStart[lo]; k0 < kEnd; k0 += kPairBlock) {
     const std::size_t k1 = std::min(kEnd, k0 + kPairBlock);
     // The bridge states before the block, to see which ones it changed: read only, the
@@ -52,26 +53,68 @@ void ForceSums::sumRange(Particles& p, const ForceSumsInput& in, int t) {
     if (in.recordBridgeEvents) std::copy(k.bridge + k0, k.bridge + k1, before);
     computePairBlock(*in.law, k, k0, k1, out);
     if (in.recordBridgeEvents) noteBridgeChanges(p, in, k0, k1, before, t);
-    for (std::size_t q = 0; q < k1 - k0; ++q) {
-      const std::size_t pair = k0 + q;
-      const std::uint32_t i = list.first[pair], j = list.second[pair];
-      const Vec3 f(out.fx[q], out.fy[q], out.fz[q]);
-      p.force[i] += f;
-      p.torque[i] += Vec3(out.tix[q], out.tiy[q], out.tiz[q]);
-      const int c = list.image[pair];
-      const Vec3 fj = c ? Vec3(-images.vectorInverse(f, c)) : Vec3(-f);
-      const Vec3 tj(out.tjx[q], out.tjy[q], out.tjz[q]);
-      const Vec3 tjh = c ? images.vectorInverse(tj, c) : tj;
-      if (j < hi) {
-        p.force[j] += fj;
-        p.torque[j] += tjh;
-      } else {
-        spill.push_back({j, fj, tjh});
-      }
-    }
+    scatterBlock(p, list, images, out, k0, k1, hi, row, spill);
   }
+  row.flush(p);
   for (std::size_t w = in.ranges->walls[t]; w < in.ranges->walls[t + 1]; ++w)
     addWallForce(p, *in.wallContacts, w, *in.walls, *in.contact, in.law->dt);
+}
+
+// The block's results into the particles' sums. The row's particle i keeps its sums in
+// locals from its first pair to its last (rows are contiguous in the list; a row may
+// span blocks, so they carry over in `row`): the same additions in the same order as
+// adding into force[i] pair by pair, so the same bits, without a store and a reload of
+// force[i] per pair. j == i (a particle and its own periodic image) adds into the
+// running sums, in that order as well. Raw pointers: the compiler need not reload the
+// vectors' data after every store.
+void ForceSums::scatterBlock(Particles& p, const NeighbourList& list, const ImageTable& images,
+                             const PairBlockResult& out, std::size_t k0, std::size_t k1,
+                             std::size_t hi, RowSums& row, std::vector<Spill>& spill) {
+  const std::uint32_t* __restrict first = list.first.data();
+  const std::uint32_t* __restrict second = list.second.data();
+  const std::uint8_t* __restrict image = list.image.data();
+  double* __restrict force = p.force.data()->data();
+  double* __restrict torque = p.torque.data()->data();
+  std::uint32_t i = row.particle;
+  double fx = row.f[0], fy = row.f[1], fz = row.f[2], tx = row.t[0], ty = row.t[1], tz = row.t[2];
+  for (std::size_t q = 0; q < k1 - k0; ++q) {
+    const std::size_t pair = k0 + q;
+    const std::uint32_t pi = first[pair], j = second[pair];
+    if (pi != i) {
+      if (i != RowSums::none) {
+        force[3 * i] = fx, force[3 * i + 1] = fy, force[3 * i + 2] = fz;
+        torque[3 * i] = tx, torque[3 * i + 1] = ty, torque[3 * i + 2] = tz;
+      }
+      i = pi;
+      fx = force[3 * i], fy = force[3 * i + 1], fz = force[3 * i + 2];
+      tx = torque[3 * i], ty = torque[3 * i + 1], tz = torque[3 * i + 2];
+    }
+    const Vec3 f(out.fx[q], out.fy[q], out.fz[q]);
+    fx += f.x(), fy += f.y(), fz += f.z();
+    tx += out.tix[q], ty += out.tiy[q], tz += out.tiz[q];
+    const int c = image[pair];
+    const Vec3 fj = c ? Vec3(-images.vectorInverse(f, c)) : Vec3(-f);
+    const Vec3 tj(out.tjx[q], out.tjy[q], out.tjz[q]);
+    const Vec3 tjh = c ? images.vectorInverse(tj, c) : tj;
+    if (j == i) {
+      fx += fj.x(), fy += fj.y(), fz += fj.z();
+      tx += tjh.x(), ty += tjh.y(), tz += tjh.z();
+    } else if (j < hi) {
+      force[3 * j] += fj.x(), force[3 * j + 1] += fj.y(), force[3 * j + 2] += fj.z();
+      torque[3 * j] += tjh.x(), torque[3 * j + 1] += tjh.y(), torque[3 * j + 2] += tjh.z();
+    } else {
+      spill.push_back({j, fj, tjh});
+    }
+  }
+  row.particle = i;
+  row.f = Vec3(fx, fy, fz);
+  row.t = Vec3(tx, ty, tz);
+}
+
+void ForceSums::RowSums::flush(Particles& p) const {
+  if (particle == none) return;
+  p.force[particle] = f;
+  p.torque[particle] = t;
 }
 
 // A bridge that was not there and is (it formed at contact) or was there and is not (it

@@ -53,7 +53,17 @@ class ForceSums {
     Vec3 f;
     Vec3 t;
   };
+  // The force and torque sums of the row being summed (scatterBlock).
+  struct RowSums {
+    static constexpr std::uint32_t none = ~std::uint32_t(0);
+    std::uint32_t particle = none;
+    Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+    void flush(Particles& p) const;
+  };
   void sumRange(Particles& p, const ForceSumsInput& in, int t);
+  static void scatterBlock(Particles& p, const NeighbourList& list, const ImageTable& images,
+                           const PairBlockResult& out, std::size_t k0, std::size_t k1, std::size_t hi,
+                           RowSums& row, std::vector<Spill>& spill);
   void mergeSpills(Particles& p, const ForceSumsInput& in, int t) const;
   void noteBridgeChanges(const Particles& p, const ForceSumsInput& in, std::size_t k0, std::size_t k1,
                          const std::uint8_t* before, int t);

@@ -50,41 +50,56 @@ NeighbourSearch::NeighbourSearch(const NeighbourSearchInput& in) : in_(in) {
   const double cut = 2.0 * rMax + in.extraRange + in.skin;  // largest listed centre distance
   const ImageTable images(in.periodic);
 
-  // Entries: every particle, plus images of those within `cut` of a seam face.
-  pts_.assign(x.begin(), x.end());
-  who_.resize(n);
-  code_.assign(n, 0);
-  std::iota(who_.begin(), who_.end(), 0u);
+  // Entries: every particle, plus images of those within `cut` of a seam face; their
+  // slots and image codes.
+  std::vector<Vec3> pts(x.begin(), x.end());
+  std::vector<std::uint32_t> who(n);
+  std::vector<std::uint8_t> code(n, 0);
+  std::iota(who.begin(), who.end(), 0u);
   if (in.periodic.kind != PeriodicKind::none) {
     for (std::size_t i = 0; i < n; ++i) {
       // Near the lower face: its image one period up (+) lands beyond the upper face.
       if (distanceToSeam(in.periodic, x[i], 0) < cut) {
-        pts_.push_back(images.position(x[i], 1));
-        who_.push_back(std::uint32_t(i));
-        code_.push_back(1);
+        pts.push_back(images.position(x[i], 1));
+        who.push_back(std::uint32_t(i));
+        code.push_back(1);
       }
       if (distanceToSeam(in.periodic, x[i], 1) < cut) {
-        pts_.push_back(images.position(x[i], 2));
-        who_.push_back(std::uint32_t(i));
-        code_.push_back(2);
+        pts.push_back(images.position(x[i], 2));
+        who.push_back(std::uint32_t(i));
+        code.push_back(2);
       }
     }
   }
 
   grid_ = std::make_unique<CellGrid>();
-  grid_->setUp(pts_, cut);
+  grid_->setUp(pts, cut);
   const CellGrid& grid = *grid_;
   const std::size_t ncell = std::size_t(grid.nx) * grid.ny * grid.nz;
   cellStart_.assign(ncell + 1, 0);
-  std::vector<std::size_t> cellOf(pts_.size());
-  for (std::size_t e = 0; e < pts_.size(); ++e) {
-    cellOf[e] = grid.cell(pts_[e]);
+  std::vector<std::size_t> cellOf(pts.size());
+  for (std::size_t e = 0; e < pts.size(); ++e) {
+    cellOf[e] = grid.cell(pts[e]);
     ++cellStart_[cellOf[e] + 1];
   }
   for (std::size_t c = 0; c < ncell; ++c) cellStart_[c + 1] += cellStart_[c];
-  sorted_.resize(pts_.size());
+  const auto& mob = *in.mobility;
+  const std::size_t entries = pts.size();
+  cellPts_.resize(entries);
+  cellWho_.resize(entries);
+  cellCode_.resize(entries);
+  cellRadius_.resize(entries);
+  cellFree_.resize(entries);
   std::vector<std::uint32_t> fill(cellStart_.begin(), cellStart_.end() - 1);
-  for (std::size_t e = 0; e < pts_.size(); ++e) sorted_[fill[cellOf[e]]++] = std::uint32_t(e);
+  for (std::size_t e = 0; e < entries; ++e) {
+    const std::uint32_t s = fill[cellOf[e]]++;
+    const std::uint32_t j = who[e];
+    cellPts_[s] = pts[e];
+    cellWho_[s] = j;
+    cellCode_[s] = code[e];
+    cellRadius_[s] = rad[j];
+    cellFree_[s] = mob[j] == Mobility::free ? 1 : 0;
+  }
 }
 
 NeighbourSearch::~NeighbourSearch() = default;
@@ -106,6 +121,8 @@ void NeighbourSearch::searchRows(std::size_t lo, std::size_t hi, NeighbourList& 
   for (std::size_t i = lo; i < hi; ++i) {
     rows.rowStart[i - lo] = rows.first.size();
     const Vec3& xi = x[i];
+    const double radI = rad[i];
+    const bool freeI = mob[i] == Mobility::free;
     const int ix = grid.cx(xi.x()), iy = grid.cy(xi.y()), iz = grid.cz(xi.z());
     for (int dz = -1; dz <= 1; ++dz) {
       const int kz = iz + dz;
@@ -118,15 +135,14 @@ void NeighbourSearch::searchRows(std::size_t lo, std::size_t hi, NeighbourList& 
           if (kx < 0 || kx >= grid.nx) continue;
           const std::size_t c = (std::size_t(kz) * grid.ny + ky) * grid.nx + kx;
           for (std::uint32_t s = cellStart_[c]; s < cellStart_[c + 1]; ++s) {
-            const std::uint32_t e = sorted_[s];
-            const std::uint32_t j = who_[e];
+            const std::uint32_t j = cellWho_[s];
             if (j <= i) continue;  // half list; the seam pair is found from its lower slot
-            if (mob[i] != Mobility::free && mob[j] != Mobility::free) continue;
-            const double range = rad[i] + rad[j] + in_.extraRange + in_.skin;
-            if ((pts_[e] - xi).squaredNorm() >= range * range) continue;
+            if (!freeI && !cellFree_[s]) continue;
+            const double range = radI + cellRadius_[s] + in_.extraRange + in_.skin;
+            if ((cellPts_[s] - xi).squaredNorm() >= range * range) continue;
             rows.first.push_back(std::uint32_t(i));
             rows.second.push_back(j);
-            rows.image.push_back(code_[e]);
+            rows.image.push_back(cellCode_[s]);
           }
         }
       }

@@ -59,12 +59,16 @@ class NeighbourSearch {
 
  private:
   NeighbourSearchInput in_;
-  std::vector<Vec3> pts_;             // particles, then images near the seams
-  std::vector<std::uint32_t> who_;    // slot of each entry
-  std::vector<std::uint8_t> code_;    // image code of each entry
   std::unique_ptr<CellGrid> grid_;
   std::vector<std::uint32_t> cellStart_;
-  std::vector<std::uint32_t> sorted_;  // entries in cell order
+  // The entries in cell order, what searchRows reads of each candidate side by side:
+  // its position, slot, image code, radius and whether it is free, so that a cell's
+  // candidates are read in sequence instead of through the slots.
+  std::vector<Vec3> cellPts_;
+  std::vector<std::uint32_t> cellWho_;
+  std::vector<std::uint8_t> cellCode_;
+  std::vector<double> cellRadius_;
+  std::vector<std::uint8_t> cellFree_;
 };
 
 // Pieces of consecutive row ranges, in order, into one list.
