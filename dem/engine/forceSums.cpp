@@ -64,9 +64,9 @@ void ForceSums::sumRange(Particles& p, const ForceSumsInput& in, int t) {
 // locals from its first pair to its last (rows are contiguous in the list; a row may
 // span blocks, so they carry over in `row`): the same additions in the same order as
 // adding into force[i] pair by pair, so the same bits, without a store and a reload of
-// force[i] per pair. j == i (a particle and its own periodic image) adds into the
-// running sums, in that order as well. Raw pointers: the compiler need not reload the
-// vectors' data after every store.
+// force[i] per pair (j is never i: the list pairs no particle with its own image,
+// NeighbourSearch::searchRows). Raw pointers: the compiler need not reload the vectors'
+// data after every store.
 void ForceSums::scatterBlock(Particles& p, const NeighbourList& list, const ImageTable& images,
                              const PairBlockResult& out, std::size_t k0, std::size_t k1,
                              std::size_t hi, RowSums& row, std::vector<Spill>& spill) {
@@ -96,10 +96,7 @@ void ForceSums::scatterBlock(Particles& p, const NeighbourList& list, const Imag
     const Vec3 fj = c ? Vec3(-images.vectorInverse(f, c)) : Vec3(-f);
     const Vec3 tj(out.tjx[q], out.tjy[q], out.tjz[q]);
     const Vec3 tjh = c ? images.vectorInverse(tj, c) : tj;
-    if (j == i) {
-      fx += fj.x(), fy += fj.y(), fz += fj.z();
-      tx += tjh.x(), ty += tjh.y(), tz += tjh.z();
-    } else if (j < hi) {
+    if (j < hi) {
       force[3 * j] += fj.x(), force[3 * j + 1] += fj.y(), force[3 * j + 2] += fj.z();
       torque[3 * j] += tjh.x(), torque[3 * j + 1] += tjh.y(), torque[3 * j + 2] += tjh.z();
     } else {
