@@ -10,8 +10,9 @@
 #   - sand conservation: |shot - V_vents - V_domain| <= 1e-6 of the shot at every time
 #     step with sand in the box (shot: the sand in reservoir and nozzle at t = 0 plus
 #     what came through the inlet; V_domain the sand in box, nozzle and reservoir);
-#   - boundedness: -1e-5 <= alpha.sand <= 1 + 1e-5 in every cell at every time step
-#     (MULES with nLimiterIter 10 leaves ~1e-6 on the 2 mm mesh, docs/core-box-filling.md);
+#   - boundedness: -1e-6 <= alpha.sand <= 1 + 1e-6 in every cell at every time step
+#     (with p_rgh solved to 1e-11; at 1e-8 the flux's divergence left up to 1 + 3e-6,
+#     docs/core-box-filling.md, "Checks");
 #   - the box is being filled: the fill fraction reached FILL (default 0.05; the
 #     Newtonian fluid, the slowest, is at 0.06 by the reduced end time);
 #   - with OPEN_AREA (the screens' f, set in the copy): the screen's law, Idelchik's
@@ -60,12 +61,12 @@ awk -F, -v Vbox=$boxVolume -v tEnd=$tEnd -v goal=$fillGoal '
         printf "end time %g s (expected %g), fill fraction %.4f, highest %.4f\n", t, tEnd, f, fmax
         printf "sand out through the vents: %.3e of the shot (limit 1e-3)\n", Vout / shot
         printf "conservation: max %.3e of the shot at t = %g s (limit 1e-6)\n", m1, t1
-        printf "alpha.sand min %.3e at t = %g s, max 1 + %.3e at t = %g s (limit 1e-5)\n", amin, tmin, amax - 1, tmax
+        printf "alpha.sand min %.3e at t = %g s, max 1 + %.3e at t = %g s (limit 1e-6)\n", amin, tmin, amax - 1, tmax
         if (tGoal != "") printf "fill fraction %g reached at t = %g s\n", goal, tGoal
         if (t < tEnd * (1 - 1e-6)) { print "FAILED: the run stopped before the end time"; bad = 1 }
         if (Vout > 1e-3 * shot) { print "FAILED: more than 0.1 % of the shot left through the vents"; bad = 1 }
         if (m1 > 1e-6) { print "FAILED: sand not conserved within 1e-6 of the shot"; bad = 1 }
-        if (amin < -1e-5 || amax > 1 + 1e-5) { print "FAILED: alpha.sand out of [0, 1] by more than 1e-5"; bad = 1 }
+        if (amin < -1e-6 || amax > 1 + 1e-6) { print "FAILED: alpha.sand out of [0, 1] by more than 1e-6"; bad = 1 }
         if (fmax < goal) { printf "FAILED: the fill fraction did not reach %g\n", goal; bad = 1 }
         exit bad
     }' $csv || fail "checks on $work/case/$csv"
