@@ -88,7 +88,8 @@ END {
     printf "final fill fraction         %.4f\n", f > sum
     if (tFill >= 0) printf "time to fill                %.4f s  (fill fraction >= %g)\n", tFill, thr > sum
     else            printf "time to fill                not reached (fill fraction < %g at %g s)\n", thr, last > sum
-    if (Qin > 0) printf "ideal fill time V_box/Q_in  %.4f s  (Q_in = %.4e m^3/s at the end)\n", Vbox / Qin, Qin > sum
+    # only an inflow that would matter over the run (a round-off flux once the shot has stopped gives none)
+    if (Qin * last > 1e-6 * Vbox) printf "ideal fill time V_box/Q_in  %.4f s  (Q_in = %.4e m^3/s at the end)\n", Vbox / Qin, Qin > sum
     printf "sand shot (initial %.6e m^3 + through the inlet %.6e m^3) %.6e m^3\n", V0, Vin, shot > sum
     printf "sand out through the vents  %.6e m^3 (%.4f %% of the shot)\n", Vout, (shot > 0 ? 100 * Vout / shot : 0) > sum
     for (k = 1; k <= nv; k++) printf "  vent%d: sand %.4e m^3, air %.4e m^3\n", k, lost[k], air[k] > sum
