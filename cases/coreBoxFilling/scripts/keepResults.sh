@@ -14,6 +14,15 @@ here=$(cd "${0%/*}/.." && pwd)
 dest=$here/results/$name
 src=$run/postProcessing/fill
 [ -f $src/summary.txt ] || { echo "keepResults: no $src/summary.txt (run not finished?)" >&2; exit 1; }
+# The commit the run was made from; "-dirty" only for changes outside the kept results
+# and the studies' figures, which a study rewrites as it keeps each of its runs.
+commitOfRun() {
+    local c
+    c=$(git -C "$here" rev-parse --short HEAD 2>/dev/null) || { echo unknown; return; }
+    git -C "$here/../.." diff --quiet HEAD -- . ':(exclude)cases/coreBoxFilling/results' ':(exclude)docs/images' \
+        2>/dev/null || c="$c-dirty"
+    echo "$c"
+}
 rm -rf "$dest" && mkdir -p "$dest"
 for f in summary.txt pockets.txt regions.txt; do [ -f $src/$f ] && cp $src/$f "$dest/"; done
 for f in fillFraction.csv ventFlows.csv ventPressures.csv; do
@@ -25,7 +34,7 @@ for f in fillFraction.png alphaSnapshots.png sandArrival.png ventFlows.png ventP
 done
 {
     echo "Allrun $opts"
-    echo "commit $(git -C "$here" describe --always --dirty 2>/dev/null || echo unknown)"
+    echo "commit $(commitOfRun)"
     echo "flow rule $(sed -n 's|^ *#include *"flowRules/\([^"]*\)".*|\1|p' $run/constant/transportProperties)"
     echo "interFoam $(grep -m1 '^Exec' $run/log.interFoam | sed 's/^Exec *: //'), $(grep 'ExecutionTime' $run/log.interFoam | tail -1)"
     echo "--- system/caseSettings"; grep -v '^libs' $run/system/caseSettings
