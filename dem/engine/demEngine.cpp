@@ -122,7 +122,17 @@ struct DemEngine::Impl {
       }
       reference = p.position;
       stepsSinceRebuild = 0;
-      w.search = std::make_unique<NeighbourSearch>(searchInput());
+      NeighbourSearchInput in = searchInput();
+      // A wet list between re-sorts keeps beyond touching reach only the pairs with an
+      // intact bridge (NeighbourSearchInput::previous): the same forces and bits, a
+      // list about the size of the dry one. Across a re-sort the slots change, and the
+      // list is built whole.
+      if (!w.resort && extraRange > 0.0 && list.rowStart.size() == p.size() + 1 &&
+          hist.bridge.size() == list.size()) {
+        in.previous = &list;
+        in.previousBridge = hist.bridge.data();
+      }
+      w.search = std::make_unique<NeighbourSearch>(in);
       w.pieces.resize(std::size_t(nt));
     }
     const std::size_t n = p.size();

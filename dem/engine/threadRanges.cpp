@@ -17,11 +17,15 @@ ThreadRanges balancedRanges(const NeighbourList& list, const WallContactList& wa
   ThreadRanges r;
   r.particles.assign(nThreads + 1, n);
   r.particles[0] = 0;
-  const double total = double(n) + 4.0 * double(list.size());
+  // The rows' work before the wet list's bridge filter (NeighbourList::rowWork): the
+  // same ranges for a filtered and an unfiltered list, so the same bits.
+  double pairs = 0.0;
+  for (std::size_t i = 0; i < n; ++i) pairs += double(list.work(i));
+  const double total = double(n) + 4.0 * pairs;
   double acc = 0.0;
   int t = 1;
   for (std::size_t i = 0; i < n && t < nThreads; ++i) {
-    acc += 1.0 + 4.0 * double(list.rowStart[i + 1] - list.rowStart[i]);
+    acc += 1.0 + 4.0 * double(list.work(i));
     while (t < nThreads && acc >= total * t / nThreads) r.particles[t++] = i + 1;
   }
   r.walls.assign(nThreads + 1, walls.size());

@@ -115,6 +115,16 @@ void NeighbourSearch::searchRows(std::size_t lo, std::size_t hi, NeighbourList& 
   rows.second.clear();
   rows.image.clear();
   rows.rowStart.assign(hi - lo + 1, 0);
+  rows.rowWork.assign(hi - lo, 0);
+  const NeighbourList* prev = in_.previous;
+  const std::uint8_t* prevBridge = in_.previousBridge;
+  // Whether (i, j) has an intact bridge in the list being replaced (its row i, the
+  // same slots).
+  const auto hadBridge = [&](std::size_t i, std::uint32_t j) {
+    for (std::size_t k = prev->rowStart[i]; k < prev->rowStart[i + 1]; ++k)
+      if (prev->second[k] == j && prevBridge[k] != 0) return true;
+    return false;
+  };
   rows.first.reserve(8 * (hi - lo));
   rows.second.reserve(8 * (hi - lo));
   rows.image.reserve(8 * (hi - lo));
@@ -139,7 +149,13 @@ void NeighbourSearch::searchRows(std::size_t lo, std::size_t hi, NeighbourList& 
             if (j <= i) continue;  // half list; the seam pair is found from its lower slot
             if (!freeI && !cellFree_[s]) continue;
             const double range = radI + cellRadius_[s] + in_.extraRange + in_.skin;
-            if ((cellPts_[s] - xi).squaredNorm() >= range * range) continue;
+            const double d2 = (cellPts_[s] - xi).squaredNorm();
+            if (d2 >= range * range) continue;
+            ++rows.rowWork[i - lo];
+            if (prev) {
+              const double reach = radI + cellRadius_[s] + in_.skin;
+              if (d2 >= reach * reach && !hadBridge(i, j)) continue;
+            }
             rows.first.push_back(std::uint32_t(i));
             rows.second.push_back(j);
             rows.image.push_back(cellCode_[s]);
@@ -161,12 +177,16 @@ void joinRows(const std::vector<NeighbourList>& parts, NeighbourList& list) {
   list.second.resize(pairs);
   list.image.resize(pairs);
   list.rowStart.resize(rowCount + 1);
+  list.rowWork.clear();
+  list.rowWork.reserve(rowCount);
   std::size_t k = 0, row = 0;
   for (const NeighbourList& part : parts) {
     std::copy(part.first.begin(), part.first.end(), list.first.begin() + std::ptrdiff_t(k));
     std::copy(part.second.begin(), part.second.end(), list.second.begin() + std::ptrdiff_t(k));
     std::copy(part.image.begin(), part.image.end(), list.image.begin() + std::ptrdiff_t(k));
     for (std::size_t r = 0; r + 1 < part.rowStart.size(); ++r) list.rowStart[row++] = k + part.rowStart[r];
+    for (std::size_t r = 0; r + 1 < part.rowStart.size(); ++r)
+      list.rowWork.push_back(part.rowWork.empty() ? std::uint32_t(part.rowPairs(r)) : part.rowWork[r]);
     k += part.size();
   }
   list.rowStart[rowCount] = k;

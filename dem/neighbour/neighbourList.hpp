@@ -27,8 +27,15 @@ struct NeighbourList {
   std::vector<std::uint32_t> second;
   std::vector<std::uint8_t> image;      // image code of `second` (periodicBoundary.hpp)
   std::vector<std::size_t> rowStart;    // pairs of particle i: [rowStart[i], rowStart[i+1])
+  // Pairs of each row within listing range before the bridge filter (NeighbourSearchInput
+  // ::previous): the work that sets the threads' ranges, the same whether or not the
+  // filter ran, so that a filtered and an unfiltered list give the same ranges and the
+  // same bits. Empty: the rows' own sizes.
+  std::vector<std::uint32_t> rowWork;
 
   std::size_t size() const { return first.size(); }
+  std::size_t rowPairs(std::size_t i) const { return rowStart[i + 1] - rowStart[i]; }
+  std::size_t work(std::size_t i) const { return rowWork.empty() ? rowPairs(i) : rowWork[i]; }
 };
 
 struct NeighbourSearchInput {
@@ -38,6 +45,14 @@ struct NeighbourSearchInput {
   PeriodicBoundary periodic;
   double extraRange = 0.0;  // [m] added to R_i + R_j (longest bridge)
   double skin = 0.0;        // [m]
+  // Optional (a wet list between re-sorts, the slots unchanged): the list being replaced
+  // and its pairs' bridge states. A pair beyond touching reach (centre distance >=
+  // R_i + R_j + skin) is then listed only if it has an intact bridge there: without one
+  // it cannot touch, so cannot form one, before the next rebuild (no particle moves
+  // more than skin/2), and it would only add exact zeros to the sums. Read during
+  // searchRows only.
+  const NeighbourList* previous = nullptr;
+  const std::uint8_t* previousBridge = nullptr;
 };
 
 NeighbourList buildNeighbourList(const NeighbourSearchInput& in);

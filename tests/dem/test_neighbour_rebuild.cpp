@@ -1,5 +1,6 @@
 // The neighbour list's rebuild (dem/neighbour, dem/engine/listFrame): the search done in
-// pieces by threads gives the serial list; springs carried row by row between rebuilds
+// pieces by threads gives the serial list; a wet list keeps beyond touching reach only
+// the pairs with a bridge, and gives the threads the same ranges; springs carried row by row between rebuilds
 // equal those of the id-keyed records; and the displacement test in the frame that
 // turns with the walls misses no contact while it rebuilds less often than the lab
 // frame's.
@@ -13,6 +14,7 @@
 #include "dem/engine/demEngine.hpp"
 #include "dem/engine/listFrame.hpp"
 #include "dem/engine/particleOrder.hpp"
+#include "dem/engine/threadRanges.hpp"
 #include "dem/neighbour/contactHistory.hpp"
 #include "dem/neighbour/neighbourList.hpp"
 
@@ -87,6 +89,58 @@ TEST(NeighbourSearch, PiecesOfRowsGiveTheSerialList) {
     EXPECT_EQ(joined.image, serial.image) << pieces << " pieces";
     EXPECT_EQ(joined.rowStart, serial.rowStart) << pieces << " pieces";
   }
+}
+
+// A wet list between re-sorts (NeighbourSearchInput::previous) keeps, of the pairs
+// beyond touching reach (centre distance >= R_i + R_j + skin), exactly those with an
+// intact bridge in the list it replaces, in the full list's order; its rows' work is
+// the full list's, so the threads' ranges are the same, in one piece or several.
+TEST(NeighbourSearch, AWetListKeepsBeyondTouchingOnlyThePairsWithABridge) {
+  const Particles p = looseSector(3000, 4);
+  const PeriodicBoundary b = sectorBoundary();
+  const ImageTable images(b);
+  const NeighbourSearchInput in = input(p, b);
+  const NeighbourList full = buildNeighbourList(in);
+  std::vector<std::uint8_t> bridge(full.size(), 0);
+  for (std::size_t k = 0; k < full.size(); k += 3) bridge[k] = 1;
+  NeighbourSearchInput wet = in;
+  wet.previous = &full;
+  wet.previousBridge = bridge.data();
+  const NeighbourList kept = buildNeighbourList(wet);
+
+  std::size_t next = 0, dropped = 0, keptBeyond = 0;
+  for (std::size_t k = 0; k < full.size(); ++k) {
+    const std::uint32_t i = full.first[k], j = full.second[k];
+    const Vec3 xj = full.image[k] ? images.position(p.position[j], full.image[k]) : p.position[j];
+    const double reach = p.radius[i] + p.radius[j] + in.skin;
+    const bool beyond = (xj - p.position[i]).squaredNorm() >= reach * reach;
+    const bool listed = next < kept.size() && kept.first[next] == i && kept.second[next] == j &&
+                        kept.image[next] == full.image[k];
+    EXPECT_EQ(listed, !beyond || bridge[k] != 0) << "pair " << k;
+    if (listed) ++next;
+    dropped += beyond && bridge[k] == 0;
+    keptBeyond += beyond && bridge[k] != 0;
+  }
+  EXPECT_EQ(next, kept.size());
+  EXPECT_GT(dropped, 100u);
+  EXPECT_GT(keptBeyond, 50u);
+  ASSERT_EQ(kept.rowWork.size(), p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) EXPECT_EQ(kept.work(i), full.rowPairs(i)) << "row " << i;
+  const WallContactList noWalls;
+  for (int threads : {2, 3}) {
+    EXPECT_EQ(balancedRanges(kept, noWalls, p.size(), threads).particles,
+              balancedRanges(full, noWalls, p.size(), threads).particles)
+        << threads << " threads";
+  }
+  const NeighbourSearch search(wet);
+  std::vector<NeighbourList> parts(3);
+  for (std::size_t t = 0; t < 3; ++t) search.searchRows(p.size() * t / 3, p.size() * (t + 1) / 3, parts[t]);
+  NeighbourList joined;
+  joinRows(parts, joined);
+  EXPECT_EQ(joined.first, kept.first);
+  EXPECT_EQ(joined.second, kept.second);
+  EXPECT_EQ(joined.rowStart, kept.rowStart);
+  EXPECT_EQ(joined.rowWork, kept.rowWork);
 }
 
 TEST(CarryHistories, RowByRowEqualsTheRecordsThroughTheCanonicalForm) {
