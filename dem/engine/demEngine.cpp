@@ -49,7 +49,7 @@ struct DemEngine::Impl {
     bool resort = false;
     std::vector<PairHistory> records;  // across a re-sort: the id-keyed records
     std::vector<std::uint8_t> wrapCode;  // per slot
-    std::unique_ptr<NeighbourSearch> search;
+    std::unique_ptr<NeighbourSearch> search;  // during the rebuild only
     std::vector<NeighbourList> pieces;   // per thread
     NeighbourList oldList;
     PairHistoryArrays oldHist;
@@ -141,6 +141,9 @@ struct DemEngine::Impl {
 #pragma omp barrier
 #pragma omp single
     {
+      // The search's cell-ordered copies are not needed once the rows are listed (and its
+      // `previous` points at the list being replaced).
+      w.search.reset();
       std::swap(list, w.oldList);
       joinRows(w.pieces, list);
       std::swap(hist, w.oldHist);
@@ -329,7 +332,8 @@ std::size_t DemEngine::memoryBytes() const {
   const std::size_t perParticle = 8 + 1 + 3 * 8 + 6 * 24 + 24 + 1;  // arrays, reference, wrap code
   const std::size_t perPair = 4 + 4 + 1 + 24 + 1 + (m.withRolling ? 24 : 0) + (m.withTorsion ? 24 : 0);
   const auto listBytes = [&](const NeighbourList& l, const WallContactList& w) {
-    return l.size() * perPair + l.rowStart.size() * sizeof(std::size_t) + w.size() * (4 + 2 + 24);
+    return l.size() * perPair + l.rowStart.size() * sizeof(std::size_t) +
+           l.rowWork.size() * sizeof(std::uint32_t) + w.size() * (4 + 2 + 24);
   };
   // The list and springs before the last rebuild are kept for the next one's carry
   // (rebuildInRegion), so the list counts twice.
